@@ -718,7 +718,7 @@ class FactorBars(LectureFigure):
         with _lecture():
             fig = live_figure(figsize=figsize, margins=dict(left=0.08, right=0.98, bottom=0.2, top=0.9))
             self._build(fig)
-            fig.canvas.draw()
+            fig.draw_without_rendering()  # ticks made with the lecture fonts; no render before shown
         super().__init__({}, fig)
         self.update()
 
@@ -817,7 +817,7 @@ class SpeedExplorer(LectureFigure):
         with _lecture():
             fig = live_figure(figsize=figsize, margins=dict(left=0.075, right=0.655, bottom=0.1, top=0.93))
             self._build(fig)
-            fig.canvas.draw()
+            fig.draw_without_rendering()  # ticks made with the lecture fonts; no render before shown
         super().__init__({"speed": slider}, fig)
         self.update()
 
@@ -991,7 +991,7 @@ class MapExplorer(LectureFigure):
         super().__init__({}, fig, controls=(self.choice,))
         self.update()
         with _lecture():
-            fig.canvas.draw()
+            fig.draw_without_rendering()  # ticks made with the lecture fonts; no render before shown
 
     def _build(self, fig):
         from matplotlib.cm import ScalarMappable

@@ -91,7 +91,24 @@ def freeze_layout(fig):
     """Run the figure's layout engine once, then keep the axes where it put them.
 
     A constrained layout recomputed on every redraw doubles the draw time of
-    a live figure; the artists change, the layout need not.
+    a live figure; the artists change, the layout need not. The layout runs
+    without rendering (``Figure.draw_without_rendering``): a figure must not
+    be drawn onto its canvas before a browser shows it (:func:`canvas_shown`).
     """
-    fig.canvas.draw()
+    fig.draw_without_rendering()
     fig.set_layout_engine("none")
+
+
+def canvas_shown(canvas):
+    """False for an ipympl canvas that no browser view has initialised yet.
+
+    Until its view sends ``initialized``, ipympl keeps the last frame in the
+    synced ``_data_url`` trait for static embedding, and ipympl 0.9-0.10 store
+    it there without its ``data:image/png;base64,`` prefix; a browser view
+    created from that state loads a broken image, logs "Error setting state:
+    Failed to execute 'drawImage'" and stays blank (0 x 0). A figure that is
+    not drawn before it is shown keeps ``_data_url`` empty, and the view asks
+    for a full draw of the current state when it starts. Other canvases (Agg,
+    inline) are always "shown".
+    """
+    return not getattr(canvas, "syncing_data_url", False)

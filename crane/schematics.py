@@ -30,6 +30,7 @@ import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle
 
+from .plotting import freeze_layout
 from .units import KN, MM
 
 # colours: one per body, forces red, coordinates dark blue
@@ -689,8 +690,7 @@ class ModelAnimation:
         self.frame(0)
         if self.fig.get_layout_engine() is not None and made_figure:
             # lay out once: a frame moves artists, not axes (halves the draw time)
-            self.fig.canvas.draw()
-            self.fig.set_layout_engine("none")
+            freeze_layout(self.fig)
 
     def scale_note(self):
         """The scales in words: how much q1, q2 and q3 are exaggerated relative to each other."""

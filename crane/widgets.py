@@ -14,6 +14,7 @@ import ipywidgets as W
 import numpy as np
 
 from .exports import export_figure, parameter_stem
+from .plotting import canvas_shown
 
 
 @dataclass(frozen=True)
@@ -222,6 +223,8 @@ class LiveFigure:
         ipympl's canvas is a widget that shows each draw; under the inline
         backend the figure is shown again in an Output widget.
         """
+        if not canvas_shown(self.fig.canvas):
+            return  # ipympl, no browser view yet: it draws the current state when it starts
         if isinstance(self._display_canvas, W.Output) and _in_ipython():  # inline backend
             from IPython.display import display
 
