@@ -66,3 +66,29 @@ def check_array(name, value, unit, *, allow_zero=False):
         first = float(array[bad].flat[0]) if array.ndim else float(array)
         raise CraneInputError(f"{name} must be a finite number {bound} {unit}, got {first!r} {unit}")
     return array
+
+
+def check_in_range(name, value, unit, low, high):
+    """Return ``float(value)`` if it is finite and ``low <= value <= high``, else raise.
+
+    Parameters
+    ----------
+    name : str
+        Name shown to the user, e.g. ``"H (lifting height)"``.
+    value : float
+        Value to check [unit].
+    unit : str
+        Unit of ``value``, ``low`` and ``high``, e.g. ``"m"``.
+    low, high : float
+        Smallest and largest value allowed [unit].
+    """
+    bounds = f"between {low:g} and {high:g} {unit}"
+    if isinstance(value, bool):
+        raise CraneInputError(f"{name} must be a finite number {bounds}, got {value!r}")
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise CraneInputError(f"{name} must be a finite number {bounds}, got {value!r}") from None
+    if not low <= number <= high:  # NaN fails too
+        raise CraneInputError(f"{name} must be a finite number {bounds}, got {number!r} {unit}")
+    return number

@@ -35,7 +35,7 @@ from .analysis import (DYNAMIC_COEFFICIENT_PAPER, SIGMA_BRAKING_PAPER, SIGMA_LIF
 from .errors import CraneInputError
 from .liftoff import rope_factor_rigid_girder
 from .parameters import CraneParameters
-from .plotting import LECTURE_RC, label, live_figure
+from .plotting import label, live_figure, text_size
 from .solvers import solve
 from .sweeps import sweep
 from .units import MM, MPA
@@ -658,12 +658,6 @@ CONTOUR_LEVELS = (1.01, 1.02, 1.05, 1.1, 1.15, 1.2, 1.3, 1.5, 2.0, 2.5, 3.0, 4.0
 
 # -- figures -------------------------------------------------------------------------
 
-def _lecture():
-    import matplotlib.pyplot as plt
-
-    return plt.rc_context(LECTURE_RC)
-
-
 def _cell(text, bold=False, align="left", color=None):
     style = f"padding:0.1em 0.9em 0.1em 0; text-align:{align}"
     if color:
@@ -682,11 +676,11 @@ def big_table(rows, header=None, font="135%"):
 
 
 class LectureFigure(LiveFigure):
-    """A LiveFigure whose figure is built and updated with :data:`LECTURE_RC` fonts."""
+    """A LiveFigure of notebook 08; on the lecture page its text is raised to
+    :data:`crane.plotting.LECTURE_MIN_TEXT_PT` (:func:`crane.plotting.lecture_text`)."""
 
     def update(self):
-        with _lecture():
-            self._update()
+        self._update()
 
     def _update(self):  # pragma: no cover - abstract
         raise NotImplementedError
@@ -712,13 +706,11 @@ class FactorBars(LectureFigure):
 
     case = "factors"
 
-    def __init__(self, params=None, figsize=(13.0, 6.4)):
+    def __init__(self, params=None, figsize=(8.8, 4.6)):
         self.base = params or CraneParameters.from_table1()
         self.factors = case_factors(self.base)
-        with _lecture():
-            fig = live_figure(figsize=figsize, margins=dict(left=0.08, right=0.98, bottom=0.2, top=0.9))
-            self._build(fig)
-            fig.draw_without_rendering()  # ticks made with the lecture fonts; no render before shown
+        fig = live_figure(figsize=figsize, margins=dict(left=0.08, right=0.98, bottom=0.2, top=0.9))
+        self._build(fig)
         super().__init__({}, fig)
         self.update()
 
@@ -734,7 +726,7 @@ class FactorBars(LectureFigure):
         for bars, values in ((self.girder_bars, f["psi_girder"]), (self.rope_bars, f["psi_rope"])):
             for bar, value in zip(bars, values):
                 ax.text(bar.get_x() + bar.get_width() / 2, value + 0.012, f"{value:.3f}", ha="center",
-                        va="bottom", fontsize=17, weight="bold")
+                        va="bottom", fontsize=12, weight="bold")
         ax.axhline(DYNAMIC_COEFFICIENT_PAPER, color="#c0392b", ls="--", lw=2.2,
                    label=r"paper's $\vartheta = 1.15$ (standards)")
         k = list(f.index).index("liftoff_speed")
@@ -746,7 +738,7 @@ class FactorBars(LectureFigure):
         ax.set_ylim(1.0, 1.9)
         ax.set_xlim(-0.6, len(f) - 0.4)
         ax.grid(axis="y", lw=0.5, alpha=0.5)
-        ax.legend(loc="upper left", fontsize=14, framealpha=0.95)
+        ax.legend(loc="upper left", fontsize=10, framealpha=0.95)
         ax.set_title(f"Dynamic factors of the three cases, Table 1 (v = {self.base.v_diz:g} m/s)")
 
     def _update(self):
@@ -805,7 +797,7 @@ class SpeedExplorer(LectureFigure):
     }
     YLIM = (1.0, 2.8)
 
-    def __init__(self, params=None, speed=None, figsize=(13.0, 7.2)):
+    def __init__(self, params=None, speed=None, figsize=(8.8, 5.0)):
         self.base = params or CraneParameters.from_table1()
         self.rows = st.load_standards()
         self.standards = standards_over_speed(STANDARDS_GRID)
@@ -814,10 +806,8 @@ class SpeedExplorer(LectureFigure):
 
         slider = make_slider("speed", self.base.v_diz if speed is None else speed, spec=SPEED_SLIDER,
                              layout=W.Layout(width="48em"), style={"description_width": "12em"})
-        with _lecture():
-            fig = live_figure(figsize=figsize, margins=dict(left=0.075, right=0.655, bottom=0.1, top=0.93))
-            self._build(fig)
-            fig.draw_without_rendering()  # ticks made with the lecture fonts; no render before shown
+        fig = live_figure(figsize=figsize, margins=dict(left=0.075, right=0.655, bottom=0.1, top=0.93))
+        self._build(fig)
         super().__init__({"speed": slider}, fig)
         self.update()
 
@@ -853,20 +843,20 @@ class SpeedExplorer(LectureFigure):
         top = self.curves["lifting_psi_girder"].to_numpy()
         top_v = float(vs[np.argmax(top > self.YLIM[1])])   # where lifting leaves the frame
         ax.annotate(f"lifting goes on rising:\n$\\psi$ = {top[-1]:.1f} at {vs[-1]:g} m/s",
-                    xy=(top_v, self.YLIM[1]), xytext=(0.72, self.YLIM[1] - 0.04), fontsize=14,
+                    xy=(top_v, self.YLIM[1]), xytext=(0.72, self.YLIM[1] - 0.04), fontsize=10,
                     color="#c0392b", va="top", arrowprops=dict(arrowstyle="->", color="#c0392b"))
         ok = self.curves["liftoff_speed_in_model"].to_numpy()
         end = float(vs[ok][-1])
         self.slack_speed = float(vs[~ok & (vs > end)][0]) if (~ok & (vs > end)).any() else math.nan
         ax.annotate(f"speed-driven lift-off:\nrope goes slack from\n{self.slack_speed:.2f} m/s (outside the model)",
                     xy=(end, float(self.curves["liftoff_speed_psi_rope"].to_numpy()[ok][-1])),
-                    xytext=(0.72, self.YLIM[1] - 0.36), fontsize=14, va="top",
+                    xytext=(0.72, self.YLIM[1] - 0.36), fontsize=10, va="top",
                     arrowprops=dict(arrowstyle="->", color="k"))
         ax.axhline(DYNAMIC_COEFFICIENT_PAPER, color="#c0392b", ls=":", lw=2.0)
         ax.axvline(st.PAPER_HOISTING_SPEED, color="0.35", ls=":", lw=2.0)
-        ax.text(st.PAPER_HOISTING_SPEED - 0.012, self.YLIM[1] - 0.05, "paper: 0.14 m/s", fontsize=14,
+        ax.text(st.PAPER_HOISTING_SPEED - 0.012, self.YLIM[1] - 0.05, "paper: 0.14 m/s", fontsize=10,
                 color="0.3", rotation=90, ha="right", va="top")
-        ax.text(1.48, DYNAMIC_COEFFICIENT_PAPER - 0.01, r"paper's $\vartheta$ = 1.15", fontsize=14,
+        ax.text(1.48, DYNAMIC_COEFFICIENT_PAPER - 0.01, r"paper's $\vartheta$ = 1.15", fontsize=10,
                 color="#c0392b", ha="right", va="top")
         self.speed_line = ax.axvline(np.nan, color="k", lw=1.2)
         (self.code_markers,) = ax.plot([], [], "o", ms=10, mfc="white", mec="k", mew=1.8, zorder=5)
@@ -878,10 +868,10 @@ class SpeedExplorer(LectureFigure):
                ylabel=r"Dynamic factor $\psi$, $\varphi_2$ [-]")
         ax.grid(True, lw=0.5, alpha=0.5)
         codes_legend = ax.legend(handles=self.code_lines, loc="upper left", bbox_to_anchor=(1.015, 1.0),
-                                 fontsize=13, title="design codes", title_fontsize=14, frameon=False)
+                                 fontsize=9, title="design codes", title_fontsize=10, frameon=False)
         ax.add_artist(codes_legend)
         ax.legend(handles=list(self.model_lines.values()), loc="lower left", bbox_to_anchor=(1.015, 0.0),
-                  fontsize=13, title="this model (slider rules)", title_fontsize=14, frameon=False)
+                  fontsize=9, title="this model (slider rules)", title_fontsize=10, frameon=False)
         self.title = ax.set_title("", loc="left")
 
     def _update(self):
@@ -973,7 +963,7 @@ class MapExplorer(LectureFigure):
 
     case = "map"
 
-    def __init__(self, params=None, map="lifting", n=MAP_POINTS, cache=True, figsize=(12.0, 6.8)):
+    def __init__(self, params=None, map="lifting", n=MAP_POINTS, cache=True, figsize=(8.8, 5.0)):
         import ipywidgets as W
 
         if map not in MAPS:
@@ -985,13 +975,10 @@ class MapExplorer(LectureFigure):
                                  description="map", style={"description_width": "4em"},
                                  layout=W.Layout(width="44em"))
         self.mesh = self.contours = self.highlight = None
-        with _lecture():
-            fig = live_figure(figsize=figsize)
-            self._build(fig)
+        fig = live_figure(figsize=figsize)
+        self._build(fig)
         super().__init__({}, fig, controls=(self.choice,))
         self.update()
-        with _lecture():
-            fig.draw_without_rendering()  # ticks made with the lecture fonts; no render before shown
 
     def _build(self, fig):
         from matplotlib.cm import ScalarMappable
@@ -1033,12 +1020,12 @@ class MapExplorer(LectureFigure):
                                   norm=increment_norm(lo, hi), rasterized=True)
         levels = [c for c in CONTOUR_LEVELS if lo < c < hi and c != DYNAMIC_COEFFICIENT_PAPER]
         self.contours = ax.contour(s.x, s.y, values.T, levels=levels, colors="k", linewidths=1.2)
-        ax.clabel(self.contours, fmt="%.2f", fontsize=13)
+        ax.clabel(self.contours, fmt="%.2f", fontsize=text_size(9))
         self.highlight = None
         if lo < DYNAMIC_COEFFICIENT_PAPER < hi:
             self.highlight = ax.contour(s.x, s.y, values.T, levels=[DYNAMIC_COEFFICIENT_PAPER], colors="white",
                                         linewidths=3.0, linestyles="--")
-            ax.clabel(self.highlight, fmt="1.15 (paper)", fontsize=14, colors="white")
+            ax.clabel(self.highlight, fmt="1.15 (paper)", fontsize=text_size(10), colors="white")
         self.cbar.update_normal(self.mesh)
         self.cbar.set_ticks([c for c in CONTOUR_LEVELS if lo <= c <= hi])
         self.cbar.set_ticklabels([f"{c:g}" for c in CONTOUR_LEVELS if lo <= c <= hi])
@@ -1060,7 +1047,7 @@ class MapExplorer(LectureFigure):
         legend = ax.get_legend()
         if legend is not None:
             legend.remove()
-        ax.legend(handles=handles, loc="upper right", fontsize=13, framealpha=0.9)
+        ax.legend(handles=handles, loc="upper right", fontsize=text_size(9), framealpha=0.9)
         self.title.set_text(spec.label)
         self.reference_factor = self.table1_factor()
         self.readout.value = self.readout_html()

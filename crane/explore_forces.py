@@ -513,7 +513,7 @@ class DampingExplorer(_SpecSliders):
         self.x0 = p.q1_static if x0 is None else float(x0)
         sliders = {"zeta": make_slider("zeta", zeta, spec=DAMPING_SLIDERS["zeta"]),
                    "m1": make_slider("m1", p.m1, spec=DAMPING_SLIDERS["m1"])}
-        fig, (ax, ax_log) = live_figure(2, 1, (8.5, 6.5), margins=dict(left=0.1, right=0.97, bottom=0.09, top=0.94, hspace=0.12),
+        fig, (ax, ax_log) = live_figure(2, 1, (8.5, 4.8), margins=dict(left=0.1, right=0.97, bottom=0.11, top=0.94, hspace=0.12),
                                     sharex=True)
         x0_mm = self.x0 * MM
         self.lines = {}
@@ -628,7 +628,7 @@ class GirderIdentityExplorer(LiveFigure):
         self.t_end, self.dt = t_end, dt
         rope_length = self.params.l if rope_length is None else rope_length
         sliders = {"rope_length": make_slider("rope_length", rope_length)}
-        fig, (ax, ax_d) = live_figure(2, 1, (8.5, 6.8), margins=dict(left=0.1, right=0.97, bottom=0.085, top=0.945, hspace=0.1),
+        fig, (ax, ax_d) = live_figure(2, 1, (8.5, 4.8), margins=dict(left=0.1, right=0.97, bottom=0.11, top=0.945, hspace=0.1),
                                    sharex=True, height_ratios=(3, 2))
         self.lines = {}
         (self.lines["paper"],) = ax.plot([], [], color="C0", lw=3.0, alpha=0.6,
@@ -728,7 +728,7 @@ class ForcesExplorer(LiveFigure):
         p = self.params
         sliders = {"T": make_slider("T", p.T), "t_k": make_slider("t_k", p.t_k),
                    "speed": make_slider("speed", p.v_diz)}
-        fig, axes = live_figure(2, 2, (11.0, 7.0), margins=dict(left=0.07, right=0.985, bottom=0.08, top=0.95,
+        fig, axes = live_figure(2, 2, (8.8, 4.8), margins=dict(left=0.07, right=0.985, bottom=0.11, top=0.95,
                                                          wspace=0.2, hspace=0.1), sharex="col")
         (af, ab), (vf, vb) = axes
         self.lines = {}

@@ -6,30 +6,33 @@
   travel; sliders T, rope length, load, speed and a toggle between the paper's
   model and the rope-loaded extension.
 - :class:`BrakingExplorer`: eqs. (27)-(28), q1(t) (the paper's Fig. 6), the
-  drum stop and the brake holding it; sliders t_k, rope length, load, speed.
+  drum stop and the brake holding it; sliders t_k, rope length, load, speed
+  and the lifting height H (the floor under the load: :func:`braking_height`,
+  :func:`ground_clearance`, :func:`ground_advice`).
 - :class:`RK4Explorer`: the paper's classical Runge-Kutta method with a fixed
   step h beside the exact solution; its convergence (order 4) and, past the
   stability limit of the stiffest mode, its blow-up.
 
-The physics helpers (stability limit, drum-stop estimate, stress calibration)
-are plain functions without matplotlib, tested in ``tests/test_explore_motion.py``.
+The physics helpers (stability limit, drum-stop estimate, stress calibration,
+the floor under a lowering load) are plain functions without matplotlib, tested in ``tests/test_explore_motion.py``.
 Each explorer builds its figure once; a slider change re-solves (exact solver,
 about 1-2 ms) and moves the artists with ``set_data``.
 """
 from functools import lru_cache
+import itertools
 import math
 
 import numpy as np
 from scipy.optimize import brentq
 
 from .analysis import SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER, stress
-from .errors import CraneInputError
+from .errors import CraneInputError, check_in_range
 from .models import CraneModel, check_choice, drum_stop_estimate  # noqa: F401 (used by the notebooks)
 from .parameters import CraneParameters
 from .solvers import default_t_end, solve
 from .units import KN, MM, MPA
 from .plotting import label, live_figure, screen
-from .widgets import LiveFigure, make_slider, readout_table
+from .widgets import SLIDERS, LiveFigure, make_slider, readout_table
 
 #: The paper's model and the extension, as shown on the toggle.
 VARIANT_LABELS = {
@@ -251,6 +254,148 @@ def end_time(params, case):
     return default_t_end(params, case)
 
 
+# -- the floor under a lowering load --------------------------------------------
+
+#: The braking explorer's derived lifting height is rounded up to this step [m].
+HEIGHT_ROUNDING_M = 0.5
+
+#: Sliders the derived lifting height must leave room for (all their extremes).
+BRAKING_BOX = ("t_k", "rope_length", "load", "speed")
+
+
+def ground_clearance(result):
+    r"""How far a lowering run takes the load, and what keeps it above the ground.
+
+    The lifting height H (floor to the rope's upper end, eqs. 18-19) does not
+    enter the equations of motion (27); it only shifts the load height
+    :math:`y_2 = H - q_1 - (l + q_3) - q_2 - f_{st}`. The load starts at
+    :math:`y_2(0) = H - l - f_{st} - q_{1st}` and sinks by
+    :math:`d = y_2(0) - y_{2,min}`, nearly all of it the drum's travel
+    :math:`q_3 \approx v\,t_{stop}/2` up to the drum stop. With the slider
+    rule of eq. (9), :math:`t_{stop} = t_k (m_2 + m_3)/(m_2 + J_k)` does not
+    depend on v, so d grows in proportion to :math:`v\,t_k`.
+
+    Parameters
+    ----------
+    result : Result
+        A braking run.
+
+    Returns
+    -------
+    dict
+        ``lowest_m``: :math:`y_{2,min}` [m]; ``start_m``: :math:`y_2(0)` [m];
+        ``sink_m``: d [m]; ``H_needed_m``: :math:`H - y_{2,min}`, the
+        smallest lifting height for which this very run stays above the
+        ground [m] (exact, H moves nothing else); ``t_k_max_s`` and
+        ``speed_max_m_s``: the longest braking time [s] and highest speed
+        [m/s] that keep the load above the ground at this H, each alone,
+        from the proportionality :math:`d \propto v t_k`
+        (:math:`t_k\,y_2(0)/d`, an estimate; None if the load starts at or
+        below the ground); ``rope_max_m``: the longest rope for which it
+        stays above, :math:`l + y_{2,min}` [m] (a shorter rope also
+        stretches less; None if <= 0).
+
+    Examples
+    --------
+    >>> from crane.parameters import CraneParameters
+    >>> from crane.solvers import solve
+    >>> c = ground_clearance(solve(CraneParameters.from_table1().varied(t_k=2.0), "braking"))
+    >>> round(c["lowest_m"], 3), round(c["H_needed_m"], 3), round(c["t_k_max_s"], 2)
+    (-0.322, 2.322, 1.21)
+    """
+    p, s = result.params, result.summary
+    lowest = float(s.load_height_min_m)
+    start = p.H - p.l - p.f_st - p.q1_static
+    sink = start - lowest
+    can_scale = start > 0 and sink > 0
+    rope = p.l + lowest
+    return {
+        "lowest_m": lowest, "start_m": start, "sink_m": sink, "H_needed_m": p.H - lowest,
+        "t_k_max_s": p.t_k * start / sink if can_scale else None,
+        "speed_max_m_s": p.v_diz * start / sink if can_scale else None,
+        "rope_max_m": rope if rope > 0 else None,
+    }
+
+
+def _on_grid(value, spec, up):
+    """``value`` rounded up or down to a slider's grid (min + k*step)."""
+    k = (value - spec.min) / spec.step
+    k = math.ceil(k - 1e-9) if up else math.floor(k + 1e-9)
+    return round(spec.min + k * spec.step, 10)
+
+
+def ground_advice(result, specs=None):
+    """Slider settings, each alone, that keep the load of a braking run above the ground.
+
+    Parameters
+    ----------
+    result : Result
+        A braking run.
+    specs : dict of SliderSpec, optional
+        Slider ranges and steps (default :data:`crane.widgets.SLIDERS`).
+
+    Returns
+    -------
+    list of (str, float)
+        Empty if the load stays above the ground. Otherwise ``("H", value)``
+        first (:func:`ground_clearance`'s ``H_needed_m`` rounded up to the
+        slider's step; it may exceed the slider's range, so check), then
+        those of ``("t_k", ...)``, ``("speed", ...)``, ``("rope_length", ...)``
+        rounded down to their steps that lie within their sliders' ranges, in
+        screen units [m], [s], [m/s], [m].
+    """
+    specs = specs or SLIDERS
+    c = ground_clearance(result)
+    if c["lowest_m"] >= 0:
+        return []
+    advice = [("H", _on_grid(c["H_needed_m"], specs["H"], up=True))]
+    for name, key in (("t_k", "t_k_max_s"), ("speed", "speed_max_m_s"), ("rope_length", "rope_max_m")):
+        if c[key] is None:
+            continue
+        value = _on_grid(c[key], specs[name], up=False)
+        if value >= specs[name].min:
+            advice.append((name, value))
+    return advice
+
+
+@lru_cache(maxsize=None)
+def _braking_height(params, dt):
+    specs = [SLIDERS[name] for name in BRAKING_BOX]
+    # H only shifts y2 (H - y2,min does not depend on it): any H that takes the longest rope will do
+    params = params.with_values(H=max(params.H, SLIDERS["rope_length"].max))
+    needed = 0.0
+    for corner in itertools.product(*[(spec.min, spec.max) for spec in specs]):
+        p = params.varied(**dict(zip(BRAKING_BOX, corner)))
+        run = solve(p, "braking", method="exact", t_end=end_time(p, "braking"), dt=dt)
+        needed = max(needed, ground_clearance(run)["H_needed_m"])
+    return needed
+
+
+def braking_height(params=None, dt=1e-3):
+    """The braking explorer's default lifting height H [m]: room for every slider setting.
+
+    The lowest load height over the 16 extremes of the sliders t_k, rope
+    length, load and speed (the load sinks furthest with the longest t_k,
+    the highest speed and, as m3 > J_k, the lightest load), turned into the
+    H that keeps every one of those runs above the ground
+    (:func:`ground_clearance`), rounded up to :data:`HEIGHT_ROUNDING_M`,
+    never below ``params.H``. Table 1: 13.5 m (t_k = 5 s, v = 0.5 m/s,
+    m2 = 25 kg, l = 2 m: the drum stops after 45.7 s and 11.4 m); Table 1's
+    own H = 2 m leaves room only for its own run (t_k = 1 s sinks 0.41 m of
+    the 0.5 m below a 1.5 m rope).
+
+    Parameters
+    ----------
+    params : CraneParameters, optional
+        Reference set (default Table 1).
+    dt : float
+        Output step of the runs [s].
+    """
+    params = params or _table1()
+    needed = _braking_height(params, dt)
+    return max(params.H, HEIGHT_ROUNDING_M * math.ceil(needed / HEIGHT_ROUNDING_M - 1e-9))
+
+
 # -- figures --------------------------------------------------------------------
 
 
@@ -305,7 +450,7 @@ class MotionExplorer(LiveFigure):
     case = "lifting"
     slider_names = ()
 
-    def __init__(self, params=None, *, variant="paper", method="exact", dt=1e-3, figsize=(11, 7), **values):
+    def __init__(self, params=None, *, variant="paper", method="exact", dt=1e-3, figsize=(8.8, 4.2), **values):
         import ipywidgets as W
 
         self.base = params or CraneParameters.from_table1()
@@ -318,7 +463,7 @@ class MotionExplorer(LiveFigure):
         self.variant = W.ToggleButtons(
             options=[(text, key) for key, text in VARIANT_LABELS.items()],
             value=check_choice("variant", variant, tuple(VARIANT_LABELS)),
-            description="model", style={"button_width": "20em", "description_width": "4em"})
+            description="model", style={"button_width": "auto", "description_width": "4em"})
         self.reference = solve(self.base, self.case, method="exact", dt=dt)
         fig = live_figure(figsize=figsize)
         self._build(fig)
@@ -351,8 +496,8 @@ class MotionExplorer(LiveFigure):
 
     # -- figure -----------------------------------------------------------------
     def _build(self, fig):
-        grid = fig.add_gridspec(2, 3, height_ratios=(1.25, 1.0), left=0.085, right=0.93, bottom=0.075,
-                                top=0.9, wspace=0.45, hspace=0.32)
+        grid = fig.add_gridspec(2, 3, height_ratios=(1.25, 1.0), left=0.085, right=0.93, bottom=0.115,
+                                top=0.87, wspace=0.45, hspace=0.5)
         self.ax_q1 = fig.add_subplot(grid[0, :2])
         self.ax_zoom = fig.add_subplot(grid[0, 2])
         self.ax_S = fig.add_subplot(grid[1, 0])
@@ -526,16 +671,83 @@ class LiftingExplorer(MotionExplorer):
 class BrakingExplorer(MotionExplorer):
     """Braking while lowering, eqs. (27)-(28): notebook 07.
 
-    Sliders ``t_k`` [s], ``rope_length`` [m], ``load`` [kg], ``speed`` [m/s]
-    and the toggle ``variant``. Besides the artists of :class:`LiftingExplorer`:
-    ``stop_lines`` (the drum stop on every time axis), ``held_span`` (the
-    "held" phase), ``tk_line`` (t = t_k). The readout gives the drum stop, its
-    estimate from momentum, and the lifting peak of the same load, speed and
+    Sliders ``t_k`` [s], ``rope_length`` [m], ``load`` [kg], ``speed`` [m/s],
+    the lifting height ``H`` [m] and the toggle ``variant``. Besides the
+    artists of :class:`LiftingExplorer`: ``stop_lines`` (the drum stop on
+    every time axis), ``held_span`` (the "held" phase), ``tk_line``
+    (t = t_k). The readout gives the drum stop, its estimate from momentum,
+    the lowest load height, and the lifting peak of the same load, speed and
     rope beside it (T of the reference set).
+
+    The floor. The lifting height H (floor to the rope's upper end) does not
+    enter eqs. (27); it only places the ground under the load, the load
+    height y2 of eqs. (18)-(19). Table 1's H = 2 m leaves 0.5 m under the
+    1.5 m rope: room for Table 1's own run (the load sinks 0.41 m before the
+    drum stops) but not for t_k >= 1.25 s, nor for most of the other sliders'
+    ranges, since the drum stops only at about 5.8 t_k and the load sinks
+    about v t_stop / 2 (up to 11.4 m at the sliders' extremes). The slider
+    ``H`` therefore starts at :func:`braking_height`, the lifting height that
+    leaves room for every setting of the other sliders (Table 1: 13.5 m); set
+    it to 2 m for Table 1's floor. Should the load still go below the ground,
+    the readout says by how much and which single change keeps it above
+    (:func:`ground_advice`): raise H to at least the value computed from the
+    run's lowest point, or shorten t_k, lower the speed or shorten the rope.
+
+    Parameters
+    ----------
+    params : CraneParameters, optional
+        Reference set (default Table 1).
+    H : float, optional
+        Initial lifting height [m], within the slider's range 2-15 m (else
+        :class:`~crane.errors.CraneInputError`); default
+        :func:`braking_height` of ``params``.
+    **kwargs
+        As :class:`MotionExplorer` (``variant``, ``method``, ``dt``, the
+        other sliders' initial values).
     """
 
     case = "braking"
-    slider_names = ("t_k", "rope_length", "load", "speed")
+    slider_names = ("t_k", "rope_length", "load", "speed", "H")
+
+    def __init__(self, params=None, **kwargs):
+        if kwargs.get("H") is not None:
+            spec = SLIDERS["H"]
+            kwargs["H"] = check_in_range("H (lifting height)", kwargs["H"], spec.unit, spec.min, spec.max)
+        super().__init__(params, **kwargs)
+
+    def default_values(self):
+        """Slider values of the reference set; H from :func:`braking_height` (at most the slider's 15 m)."""
+        return {**super().default_values(), "H": min(braking_height(self.base), SLIDERS["H"].max)}
+
+    def params(self):
+        """The sliders' parameter set: ``varied`` for t_k, rope, load, speed; H as set."""
+        values = {name: s.value for name, s in self.sliders.items()}
+        height = values.pop("H")
+        return self.base.varied(**values).with_values(H=height)
+
+    def ground_text(self, result):
+        """Readout of the lowest load height (HTML), with what to change if it is below the ground."""
+        c = ground_clearance(result)
+        text = (f"{c['lowest_m']:.3f} m <small>(the load starts at {c['start_m']:.3f} m and sinks "
+                f"{c['sink_m']:.3f} m; H = {result.params.H:.1f} m)</small>")
+        advice = ground_advice(result)
+        if not advice:
+            return text
+        changes = []
+        for name, value in advice:
+            spec = SLIDERS[name]
+            shown = f"{value:{spec.fmt}} {spec.unit}"
+            if name == "H":
+                beyond = f" (beyond this slider's {spec.max:g} m)" if value > spec.max else ""
+                changes.append(f"raise H to at least {shown}{beyond}")
+            elif name == "t_k":
+                changes.append(f"shorten t<sub>k</sub> to {shown}")
+            elif name == "speed":
+                changes.append(f"lower the speed to {shown}")
+            else:
+                changes.append(f"shorten the rope to {shown}")
+        return (text + f" <span style='color:#c00'>below the ground by {-c['lowest_m']:.3f} m: "
+                + ", or ".join(changes) + (" (any one of these)" if len(changes) > 1 else "") + "</span>")
 
     def _build(self, fig):
         super()._build(fig)
@@ -613,10 +825,7 @@ class BrakingExplorer(MotionExplorer):
              f"{s.holding_force_max_N * KN:.4f} kN / {p.F_k * KN:.4f} kN"
              + ("" if s.holding_force_max_N <= p.F_k else
                 " <span style='color:#c00'>more than F<sub>k</sub>: a real brake would slip</span>")),
-            ("lowest load height y<sub>2</sub> (eqs. 18-19)", f"{s.load_height_min_m * MM:.0f} mm"
-             + ("" if s.load_height_min_m >= 0 else
-                " <span style='color:#c00'>below the ground: the run lowers the load further than "
-                "H allows</span>")),
+            ("lowest load height y<sub>2</sub> (eqs. 18-19)", self.ground_text(result)),
             ("mass the model decelerates m<sub>2</sub>+m<sub>3</sub> / eq. (9)'s m<sub>2</sub>+J<sub>k</sub>",
              f"{masses['model']:.0f} kg / {masses['brake_rule']:.0f} kg"),
             ("lifting peak, same load, speed, rope (T = "
@@ -661,7 +870,7 @@ class RK4Explorer(LiveFigure):
     case = "lifting"
 
     def __init__(self, params=None, *, case="lifting", variant="paper", h_ms=1.0, window=RK4_WINDOW_S,
-                 figsize=(11, 4.6)):
+                 figsize=(8.8, 3.9)):
         self.base = params or CraneParameters.from_table1()
         self.case, self.variant, self.window = case, variant, window
         self.model = CraneModel(self.base, case, variant)

@@ -25,7 +25,7 @@ from . import formulas
 from .analysis import natural_frequencies
 from .models import CraneModel
 from .parameters import CraneParameters
-from .plotting import freeze_layout
+from .plotting import freeze_layout, screen_figure
 from .units import KN, MM
 from .widgets import LiveFigure, SliderSpec, make_slider, readout_table
 
@@ -231,10 +231,9 @@ class MassReductionExplorer(LiveFigure):
                                                                              "button_width": "14em"}),
         }
         with plt.ioff():
-            fig, (self.ax_f, self.ax_q) = plt.subplots(1, 2, figsize=(10.5, 4.2), layout="constrained",
+            fig, (self.ax_f, self.ax_q) = plt.subplots(1, 2, figsize=(8.8, 3.8), layout="constrained",
                                                        gridspec_kw={"width_ratios": (1.0, 1.35)})
-        if hasattr(fig.canvas, "header_visible"):
-            fig.canvas.header_visible = False
+        screen_figure(fig)
         m1_axis = np.geomspace(3.0, 3000.0, 200)
         self.ax_f.loglog(m1_axis, girder_frequency(p.c1, m1_axis), color="0.45", lw=1.5,
                          label=r"$f_1 = \sqrt{c_1/m_1}\,/\,2\pi$, $c_1$ of Table 1")
@@ -493,7 +492,7 @@ class StiffnessExplorer(LiveFigure):
         self.I_ref = inferred_second_moment(p.c1, E, span)
         sliders = {
             "L": make_slider("L", span, spec=SliderSpec("span L", "m", 2.5, 20.0, 0.25)),
-            "I": make_slider("I", self.I_ref * 1e8, spec=SliderSpec("second moment of area I", "cm^4", 250.0,
+            "I": make_slider("I", self.I_ref * 1e8, spec=SliderSpec("area moment I", "cm^4", 250.0,
                                                                      10000.0, 0.25, to_si=1e-8, fmt=".0f")),
             "d": make_slider("d", ROPE_DIAMETER * 1e3, spec=SliderSpec("rope diameter d", "mm", 2.0, 10.0, 0.25,
                                                                        to_si=1e-3)),
@@ -502,9 +501,8 @@ class StiffnessExplorer(LiveFigure):
                                     indent=False),
         }
         with plt.ioff():
-            fig = plt.figure(figsize=(11.0, 4.3), layout="constrained")
-        if hasattr(fig.canvas, "header_visible"):
-            fig.canvas.header_visible = False
+            fig = plt.figure(figsize=(8.8, 3.9), layout="constrained")
+        screen_figure(fig)
         grid = fig.add_gridspec(1, 4, width_ratios=(2.1, 1.0, 1.0, 1.0))
         self.ax_f = fig.add_subplot(grid[0, 0])
         self.ax_modes = [fig.add_subplot(grid[0, k + 1]) for k in range(3)]
@@ -564,7 +562,7 @@ class StiffnessExplorer(LiveFigure):
                 self.ext_lines[name].set_data(self.LENGTHS, ext[f"{name}_Hz"].to_numpy())
         self.cursor.set_xdata([l, l])
         s = self.sliders
-        self.ax_f.set_title(f"Paper's model, lifting: $L$ = {s['L'].value:g} m, $I$ = {s['I'].value:.0f} cm$^4$, "
+        self.ax_f.set_title(f"Lifting: $L$ = {s['L'].value:g} m, $I$ = {s['I'].value:.0f} cm$^4$, "
                             f"$d$ = {s['d'].value:g} mm, $l$ = {l:g} m", fontsize=9.5)
         top = max(float(self.table.to_numpy().max()), float(ext.to_numpy().max()) if show_ext else 0.0)
         self.ax_f.set_ylim(-0.03 * top, 1.12 * top)

@@ -46,6 +46,74 @@ def parameter_stem(case, **values):
     return re.sub(r"[^A-Za-z0-9_.+-]", "-", stem.replace("/", "p"))
 
 
+#: Significant digits of a number in a CSV header: enough to read it back
+#: within 5e-13 relative, few enough to drop float noise (300.00000000000006).
+HEADER_DIGITS = 13
+
+
+def header_value(value):
+    """Text of a parameter value in a CSV header line.
+
+    A real number is rounded to :data:`HEADER_DIGITS` significant digits and
+    written in Python's shortest form that reads back to the rounded float
+    (``300.00000000000006`` -> ``300.0``, ``0.30000000000000004`` -> ``0.3``);
+    ``float(text)`` is within 5e-13 relative of the value. Anything else
+    (a string, None, a bool) is written with ``repr``.
+
+    Examples
+    --------
+    >>> header_value(300.00000000000006), header_value(2530), header_value("paper")
+    ('300.0', '2530', "'paper'")
+    """
+    import numbers
+
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        return repr(value)
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    return repr(float(f"{float(value):.{HEADER_DIGITS}g}"))
+
+
+def header_line(name, value):
+    """``# name = value unit``: the unit of a parameter field from
+    :data:`crane.parameters.FIELDS` (none for other names)."""
+    from .parameters import FIELDS
+
+    unit = FIELDS[name][1] if name in FIELDS and not isinstance(value, str) else ""
+    return f"# {name} = {header_value(value)}" + (f" {unit}" if unit else "")
+
+
+def read_header(path):
+    """The ``# name = value [unit]`` lines of an exported CSV as {name: (value, unit)}.
+
+    A number with a unit comes back as float, one without as it was
+    written (int, float), a quoted string as the string; ``unit`` is ""
+    where none was written; anything else as the text. The title line is
+    skipped.
+    """
+    import ast
+
+    out = {}
+    with open(path, encoding="utf-8") as handle:
+        for line in handle:
+            if not line.startswith("#"):
+                break
+            if " = " not in line:
+                continue
+            name, text = line[1:].strip().split(" = ", 1)
+            try:
+                out[name] = (ast.literal_eval(text), "")
+                continue
+            except (ValueError, SyntaxError):
+                pass
+            number, _, unit = text.partition(" ")
+            try:
+                out[name] = (float(number), unit)
+            except ValueError:
+                out[name] = (text, "")
+    return out
+
+
 #: Formats an export button writes, with the savefig options of each.
 FIGURE_FORMATS = {"png": {"dpi": 300}, "pdf": {}, "svg": {}}
 
@@ -79,8 +147,11 @@ def export_figure(fig, folder, stem, parameters, formats=("png", "pdf", "svg"), 
         The SI parameter set (stored in each file's metadata and the CSV header).
     formats : sequence of {"png", "pdf", "svg"}
     frame : pandas.DataFrame, optional
-        Time series written as CSV with ``# name = value`` header lines
-        (``pandas.read_csv(path, comment="#")`` reads it back).
+        Time series written as CSV after a ``# title`` line and one
+        ``# name = value unit`` line per parameter (:func:`header_line`: 13
+        significant digits, SI unit of :data:`crane.parameters.FIELDS`, e.g.
+        ``# m2 = 300.0 kg``); ``pandas.read_csv(path, comment="#")`` reads
+        the series back, :func:`read_header` the parameters.
 
     Returns
     -------
@@ -103,7 +174,7 @@ def export_figure(fig, folder, stem, parameters, formats=("png", "pdf", "svg"), 
         with open(path, "x", encoding="utf-8", newline="") as handle:  # "x": never overwrite
             handle.write(f"# {title}\n")
             for name, value in parameters.items():
-                handle.write(f"# {name} = {value!r}\n")
+                handle.write(header_line(name, value) + "\n")
             frame.to_csv(handle)
         written.append(path)
     return written

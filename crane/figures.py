@@ -156,7 +156,7 @@ def draw_lifting_vs_braking(fig, runs=None, comparison=None):
         bars.text(rect.get_x() + rect.get_width() / 2, value + 1.0, f"{value:.2f}", ha="center", va="bottom",
                   fontsize="small")
     bars.set(ylabel=r"Girder stress $\sigma$ [MPa]", ylim=(0, 1.15 * values.max()),
-             title="Stress at the peak (scale: 80.64 MPa\nat the lifting peak, own weight excluded)")
+             title="Stress at the peak\n(80.64 MPa at the lifting peak,\nown weight excluded)")
     bars.tick_params(axis="x", labelsize="small")
     bars.grid(True, axis="y", lw=0.4, alpha=0.5)
     return _metadata(runs, "lifting_vs_braking", ["lifting", "braking"])

@@ -4,9 +4,19 @@ No global style is changed: functions take an ``ax`` or return a new figure,
 and fonts for the lecture hall are passed per figure (:data:`LECTURE_RC` with
 ``matplotlib.rc_context``).
 """
+import os
+
 import numpy as np
 
 from .units import KN, MM
+
+#: Widest figure [px] (at 100 dpi) that fits, with its toolbar beside it, in a
+#: notebook next to JupyterLab's file browser on a 1366 px wide laptop screen
+#: (the output area is 934 px there).
+MAX_FIGURE_WIDTH_PX = 880
+#: Smallest text inside a figure on the lecture page [pt]: 14.6 px at 100 dpi,
+#: readable on a projector next to the page's 18-20 px text.
+LECTURE_MIN_TEXT_PT = 10.5
 
 #: rcParams for projection in a lecture hall; use ``with plt.rc_context(LECTURE_RC):``.
 LECTURE_RC = {"font.size": 16, "axes.titlesize": 18, "axes.labelsize": 17,
@@ -63,6 +73,65 @@ def autoscale(ax, margin=0.05):
     ax.set_ylim(lo - pad, hi + pad)
 
 
+def lecture_mode():
+    """True on the lecture page: ``CRANE_LECTURE=1`` (``scripts/lecture.sh``) or a Voila kernel.
+
+    ``CRANE_LECTURE=0`` turns it off under Voila too.
+    """
+    flag = os.environ.get("CRANE_LECTURE")
+    if flag is not None:
+        return flag not in ("", "0")
+    return "VOILA_KERNEL_ID" in os.environ
+
+
+def screen_figure(fig):
+    """How every figure of the workbook sits on the page; returns ``fig``.
+
+    An ipympl canvas gets no "Figure 3" title bar and its toolbar beside the
+    figure (on the right), where it covers no axis label. Usable as a pyplot
+    figure hook for a notebook's own figures:
+    ``plt.rcParams["figure.hooks"] = ["crane.plotting:screen_figure"]``.
+    Other canvases (Agg, inline) are left as they are.
+    """
+    canvas = fig.canvas
+    if hasattr(canvas, "toolbar_position"):  # ipympl
+        canvas.header_visible = False
+        canvas.toolbar_position = "right"
+    return fig
+
+
+def lecture_text(fig, min_pt=None):
+    """On the lecture page, raise every text of ``fig`` to at least ``min_pt`` [pt].
+
+    Call it once the figure is built and before its layout is fixed (as
+    :func:`freeze_layout` does). Tick labels are raised through
+    ``tick_params``, so that the ticks made at later draws keep the size.
+    Does nothing outside lecture mode (:func:`lecture_mode`); returns ``fig``.
+    """
+    if not lecture_mode():
+        return fig
+    from matplotlib.text import Text
+
+    min_pt = LECTURE_MIN_TEXT_PT if min_pt is None else min_pt
+    fig.draw_without_rendering()  # tick labels exist only after a draw
+    for ax in fig.axes:
+        for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y")):
+            sizes = [t.get_fontsize() for t in axis.get_ticklabels(which="both")]
+            if sizes and min(sizes) < min_pt:
+                ax.tick_params(axis=name, which="both", labelsize=min_pt)
+    for text in fig.findobj(Text):
+        if text.get_fontsize() < min_pt:
+            text.set_fontsize(min_pt)
+    return fig
+
+
+def text_size(pt):
+    """A font size [pt] for text made while a figure updates: ``pt``, at least
+    :data:`LECTURE_MIN_TEXT_PT` on the lecture page (:func:`lecture_text`
+    raises only the text that exists when it runs)."""
+    return max(pt, LECTURE_MIN_TEXT_PT) if lecture_mode() else pt
+
+
 def live_figure(nrows=None, ncols=1, figsize=(8.0, 5.0), margins=None, **kwargs):
     """A figure for a live widget: not shown by pyplot on its own, no layout engine.
 
@@ -82,8 +151,7 @@ def live_figure(nrows=None, ncols=1, figsize=(8.0, 5.0), margins=None, **kwargs)
             fig, axes = plt.subplots(nrows, ncols, figsize=figsize, **kwargs)
     if margins:
         fig.subplots_adjust(**margins)
-    if hasattr(fig.canvas, "header_visible"):  # ipympl: no "Figure 3" title bar
-        fig.canvas.header_visible = False
+    screen_figure(fig)
     return fig if nrows is None else (fig, axes)
 
 
@@ -95,6 +163,7 @@ def freeze_layout(fig):
     without rendering (``Figure.draw_without_rendering``): a figure must not
     be drawn onto its canvas before a browser shows it (:func:`canvas_shown`).
     """
+    lecture_text(fig)
     fig.draw_without_rendering()
     fig.set_layout_engine("none")
 

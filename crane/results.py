@@ -12,6 +12,8 @@ import math
 
 import numpy as np
 
+from .units import KN, MM
+
 COLUMNS = ("q1_m", "q2_m", "q3_m", "q1_dot_m_s", "q2_dot_m_s", "q3_dot_m_s")
 
 
@@ -50,6 +52,24 @@ def hermite_peak(t, y, ydot):
     return best_t, best_y
 
 
+#: How a :class:`Summary` shows each field: quantity, screen unit, factor SI -> screen unit, format.
+SUMMARY_DISPLAY = {
+    "case": ("case", "", None, ""),
+    "method": ("solver", "", None, ""),
+    "variant": ("model variant", "", None, ""),
+    "q1_static_m": ("static girder deflection q1st = m2 g/c1", "mm", MM, ".4f"),
+    "q1_max_m": ("peak girder deflection q1,max", "mm", MM, ".4f"),
+    "t_q1_max_s": ("time of the peak", "s", 1.0, ".4f"),
+    "psi_girder": ("girder dynamic factor ψ = q1,max/q1st", "-", 1.0, ".4f"),
+    "rope_force_max_N": ("peak rope force S_max", "kN", KN, ".4f"),
+    "psi_rope": ("rope factor S_max/(m2 g)", "-", 1.0, ".4f"),
+    "drum_stop_s": ("drum stops (braking)", "s", 1.0, ".3f"),
+    "t_liftoff_s": ("load lifts off the ground (lift-off)", "s", 1.0, ".4f"),
+    "load_height_min_m": ("lowest load height above the ground y2", "mm", MM, ".1f"),
+    "holding_force_max_N": ("largest holding force of the stopped brake", "kN", KN, ".4f"),
+}
+
+
 @dataclass(frozen=True)
 class Summary:
     """What a lecturer reads off a run (SI).
@@ -83,6 +103,51 @@ class Summary:
 
     def as_dict(self):
         return asdict(self)
+
+    # -- display: a table in a notebook, aligned text in a terminal -------------
+    def rows(self):
+        """(quantity, value with its engineering unit, field name) for each field.
+
+        Lengths in mm, forces in kN, times in s (:data:`SUMMARY_DISPLAY`); a
+        field that does not apply to the run (None) shows as "–".
+        """
+        out = []
+        for name in self.__dataclass_fields__:
+            quantity, unit, factor, fmt = SUMMARY_DISPLAY.get(name, (name, "", None, ""))
+            value = getattr(self, name)
+            if value is None:
+                text = "–"
+            elif factor is None:
+                text = str(value)
+            else:
+                text = f"{value * factor:{fmt}}" + ("" if unit == "-" else f" {unit}")
+                if name == "load_height_min_m" and value < 0:
+                    text += " (below the ground)"
+            out.append((quantity, text, name))
+        return out
+
+    def __str__(self):
+        rows = [("quantity", "value", "field"), *self.rows()]
+        widths = [max(len(row[i]) for row in rows) for i in range(2)]
+        lines = [f"{q:<{widths[0]}}  {v:>{widths[1]}}  {f}" for q, v, f in rows]
+        return "\n".join(["Summary", *lines])
+
+    def _repr_pretty_(self, printer, cycle):
+        """IPython's text form: the aligned table of :meth:`__str__`."""
+        printer.text("Summary(...)" if cycle else str(self))
+
+    def _repr_html_(self):
+        """A notebook's form: an HTML table of quantity, value, field name."""
+        import html
+
+        head = "<tr><th style='text-align:left'>quantity</th><th style='text-align:right'>value</th>" \
+               "<th style='text-align:left'>field</th></tr>"
+        body = "".join(
+            f"<tr><td style='text-align:left'>{html.escape(q)}</td><td style='text-align:right'>"
+            f"{html.escape(v)}</td><td style='text-align:left'><code>{html.escape(f)}</code></td></tr>"
+            for q, v, f in self.rows())
+        return (f"<table class='crane-summary'><caption>Summary</caption><thead>{head}</thead>"
+                f"<tbody>{body}</tbody></table>")
 
 
 class Result:

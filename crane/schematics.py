@@ -30,7 +30,7 @@ import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle
 
-from .plotting import freeze_layout
+from .plotting import freeze_layout, screen_figure
 from .units import KN, MM
 
 # colours: one per body, forces red, coordinates dark blue
@@ -653,7 +653,7 @@ class ModelAnimation:
 
             with plt.ioff():
                 if trace:
-                    fig = plt.figure(figsize=(9.5, 4.8), layout="constrained")
+                    fig = plt.figure(figsize=(8.8, 4.6), layout="constrained")
                     grid = fig.add_gridspec(1, 2, width_ratios=(1.0, 1.1))
                     ax = fig.add_subplot(grid[0, 0])
                     self.trace_ax = fig.add_subplot(grid[0, 1])
@@ -767,7 +767,7 @@ class ModelAnimation:
         W.jslink((play, "value"), (slider, "value"))
         if isinstance(self.fig.canvas, W.DOMWidget):
             canvas = self.fig.canvas
-            canvas.header_visible = False
+            screen_figure(self.fig)
 
             def show(change):
                 self.frame(change["new"])

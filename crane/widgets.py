@@ -8,13 +8,14 @@ physics never imports this module.
 import contextlib
 from dataclasses import dataclass
 import os
+from pathlib import Path
 import time
 
 import ipywidgets as W
 import numpy as np
 
 from .exports import export_figure, parameter_stem
-from .plotting import canvas_shown
+from .plotting import canvas_shown, lecture_text, screen_figure
 
 
 @dataclass(frozen=True)
@@ -37,6 +38,9 @@ SLIDERS = {
     "rope_length": SliderSpec("rope length l", "m", 0.25, 2.0, 0.05),
     "load": SliderSpec("load m2", "kg", 25.0, 1000.0, 25.0, fmt=".0f"),
     "speed": SliderSpec("hoisting speed v", "m/s", 0.02, 0.5, 0.01),
+    # the braking explorer's floor: from the longest rope (the load then hangs at the
+    # floor) to above the lowest point of the slowest braking run of the other sliders
+    "H": SliderSpec("lifting height H", "m", 2.0, 15.0, 0.1, fmt=".1f"),
     "dt": SliderSpec("RK4 step h", "ms", 0.1, 20.0, 0.1, to_si=1e-3, fmt=".1f"),
 }
 
@@ -66,9 +70,14 @@ def under_test():
 class ExportBar:
     """An export button: PNG (300 dpi), PDF, SVG and the time series as CSV.
 
-    Files go to ``folder`` (default ``exports/`` beside the notebooks, ignored
-    by git); names carry the case and the parameter values; an existing file
-    is never overwritten (a ``-2`` suffix is added).
+    Files go to ``folder`` (default: ``$CRANE_EXPORT_DIR``, else ``exports/``
+    relative to the working directory, i.e. ``notebooks/exports/`` for a
+    notebook run from ``notebooks/``; ignored by git); names carry the case
+    and the parameter values; an existing file is never overwritten (a ``-2``
+    suffix is added). After an export the status line names the absolute
+    folder really written to and the files; the button keeps its label and
+    icon. An error of a click (a folder that cannot be made, say) is shown in
+    the status line instead of being lost in the kernel's log.
 
     Parameters
     ----------
@@ -76,6 +85,10 @@ class ExportBar:
     describe : callable
         Returns ``(case, slider_values, parameters_dict, frame_or_None)``;
         slider_values maps a name to ``(value, unit)``.
+    folder : str or Path, optional
+        Where the files go (see above).
+    prepare : callable, optional
+        A context manager that readies the figure for saving.
     """
 
     def __init__(self, fig, describe, folder=None, prepare=None):
@@ -85,18 +98,37 @@ class ExportBar:
         self.button = W.Button(description="Export PNG, PDF, SVG, CSV", icon="download",
                                layout=W.Layout(width="18em"))
         self.status = W.HTML()
-        self.button.on_click(lambda _: self.export())
+        self.button.on_click(self._on_click)
         self.widget = W.HBox([self.button, self.status])
         self.last_written = []
 
     def export(self):
+        """Write the files; returns their paths (list of Path) and names them in the status line."""
         case, values, parameters, frame = self.describe()
         stem = parameter_stem(case, **values)
         with (self.prepare() if self.prepare else contextlib.nullcontext()):
             self.last_written = export_figure(self.fig, self.folder, stem, parameters, frame=frame)
-        names = ", ".join(p.name for p in self.last_written)
-        self.status.value = f"written to <code>{self.folder}/</code>: {names}"
+        self.status.value = self.status_text(self.last_written)
         return self.last_written
+
+    @staticmethod
+    def status_text(written):
+        """Status line (HTML) naming the absolute folder of ``written`` and the file names."""
+        import html
+
+        if not written:
+            return "nothing written"
+        folder = Path(written[0]).resolve().parent
+        names = ", ".join(html.escape(Path(p).name) for p in written)
+        return f"written to <code>{html.escape(str(folder) + os.sep)}</code>: {names}"
+
+    def _on_click(self, _button):
+        try:
+            self.export()
+        except (OSError, ValueError) as error:  # CraneInputError is a ValueError
+            import html
+
+            self.status.value = f"<span style='color:#c00'>export failed: {html.escape(str(error))}</span>"
 
 
 class LiveFigure:
@@ -120,7 +152,7 @@ class LiveFigure:
 
     def __init__(self, sliders, fig, controls=()):
         self.sliders = sliders
-        self.fig = fig
+        self.fig = lecture_text(screen_figure(fig))
         self.readout = W.HTML(layout=W.Layout(min_height="3em"))
         self.export_bar = ExportBar(fig, self.describe, prepare=self.all_artists_drawn)
         self._moving, self._background, self._static = (), None, None
@@ -139,7 +171,8 @@ class LiveFigure:
         self._display_canvas = canvas
         for control in controls:  # toggles, dropdowns: re-solve on change too
             control.observe(self._on_change, names="value")
-        self.widget = W.VBox([W.VBox([*sliders.values(), *controls]), self.readout, canvas,
+        # the sliders right above the figure they drive; the readout below it
+        self.widget = W.VBox([W.VBox([*sliders.values(), *controls]), canvas, self.readout,
                               self.export_bar.widget])
 
     # -- for subclasses -------------------------------------------------------

@@ -10,4 +10,4 @@ bash scripts/setup.sh
 NB=${LECTURE_NOTEBOOK:-notebooks/08_dynamic_factor.ipynb}
 # the lecture template (large fonts) lives in share/jupyter/voila/templates/lecture
 export JUPYTER_PATH="$PWD/share/jupyter${JUPYTER_PATH:+:$JUPYTER_PATH}"
-exec .venv/bin/voila "$NB" --theme=light --template=lecture "$@"
+exec "${CRANE_VENV:-.venv}/bin/voila" "$NB" --theme=light --template=lecture "$@"

@@ -1,10 +1,65 @@
 #!/usr/bin/env bash
-# Set up (first time) and open the workbook in JupyterLab.
+# Set up (first time) and open the workbook in JupyterLab, serving the whole repository, so that
+# notebooks/, data/ and exports/ are all reachable in the file browser.
+#   bash scripts/workbook.sh                                    notebooks/00_overview.ipynb
+#   bash scripts/workbook.sh notebooks/06_lifting_start.ipynb   that notebook
+#   bash scripts/workbook.sh notebooks                          that folder, in the file browser
+#   bash scripts/workbook.sh --no-browser --port=8899           options go to JupyterLab as they are
+# A notebook or folder outside the repository is served from its own folder. With your own
+# --ServerApp.root_dir (or --notebook-dir) nothing is opened for you.
 set -euo pipefail
+here=$PWD
 cd "$(dirname "$0")/.."
+root=$(pwd -P)
 # small matrices: BLAS threads only contend for the two cores (expm 9x9: 0.02 ms vs 7 ms)
 export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+
+target="" own_root=0 value_next=0 args=()
+for a in "$@"; do
+  if [ "$value_next" = 1 ]; then value_next=0; args+=("$a"); continue; fi
+  case $a in
+    --ServerApp.root_dir=* | --notebook-dir=* | --ServerApp.notebook_dir=*)
+      own_root=1; args+=("$a") ;;
+    --ServerApp.root_dir | --notebook-dir | --ServerApp.notebook_dir)
+      own_root=1; value_next=1; args+=("$a") ;;
+    -*) args+=("$a") ;;
+    *)
+      case $a in /*) p=$a ;; *) p=$here/$a ;; esac
+      if [ -z "$target" ] && [ -d "$p" ]; then
+        target=$(cd "$p" && pwd -P)
+      elif [ -z "$target" ] && [ -f "$p" ]; then
+        target=$(cd "$(dirname "$p")" && pwd -P)/$(basename "$p")
+      elif [ -z "$target" ] && case $a in *.ipynb | */*) true ;; *) false ;; esac; then
+        echo "workbook: no such notebook or folder: $a" >&2; exit 2
+      else
+        args+=("$a")  # the value of an option given as --option value
+      fi ;;
+  esac
+done
+
 bash scripts/setup.sh
+
+open=()
+if [ -z "$target" ] && [ "$own_root" = 0 ]; then
+  target=$root/notebooks/00_overview.ipynb
+fi
+if [ -n "$target" ]; then
+  case $target in
+    "$root" | "$root"/*)
+      if [ "$own_root" = 0 ]; then
+        open+=(--ServerApp.root_dir="$root")
+        if [ -d "$target" ]; then
+          # a folder: the server still serves the repository; JupyterLab starts in that folder
+          open+=(--LabApp.default_url="/lab/tree${target#"$root"}")
+        else
+          open+=("$target")
+        fi
+      else
+        open+=("$target")
+      fi ;;
+    *) open+=("$target") ;;  # outside the repository: JupyterLab serves its folder
+  esac
+fi
 # JupyterLab refuses to run as root (containers, CI) unless told it may
-extra=(); [ "$(id -u)" = 0 ] && extra+=(--allow-root)
-exec .venv/bin/jupyter lab notebooks/00_overview.ipynb "${extra[@]}" "$@"
+[ "$(id -u)" = 0 ] && open+=(--allow-root)
+exec "${CRANE_VENV:-.venv}/bin/jupyter" lab ${open[@]+"${open[@]}"} ${args[@]+"${args[@]}"}

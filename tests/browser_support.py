@@ -36,14 +36,11 @@ import urllib.request
 
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
-CHROMIUM = Path(os.environ.get("CRANE_CHROMIUM", "/usr/bin/chromium"))
 #: Flags seen to keep Chromium quiet and working as root on a closed network.
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update",
                  "--disable-sync", "--disable-dev-shm-usage"]
 SERVER_START_TIMEOUT_S = 60
-#: Tall enough for a slider, its readout and a 1100 x 700 px figure without scrolling.
-VIEWPORT = {"width": 1600, "height": 1650}
 
 
 # -- servers ------------------------------------------------------------------
@@ -274,14 +271,19 @@ ARM_SCRIPT = r"""
 
 
 @contextmanager
-def launch_chromium(user_data_dir):
-    """A headless Chromium (Playwright, Debian's binary); yields a browser context."""
+def launch_chromium(user_data_dir, viewport=None, executable=None):
+    """A headless Chromium driven by Playwright; yields a browser context.
+
+    ``executable`` defaults to :func:`find_chromium`; ``viewport`` to a laptop
+    screen (:data:`LAB_SCREEN`), the size a student has.
+    """
     from playwright.sync_api import sync_playwright
 
+    executable = executable or find_chromium()
     with sync_playwright() as pw:
         context = pw.chromium.launch_persistent_context(
-            str(user_data_dir), executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS,
-            viewport=VIEWPORT, device_scale_factor=1)
+            str(user_data_dir), executable_path=str(executable) if executable else None, headless=True,
+            args=CHROMIUM_ARGS, viewport=viewport or LAB_SCREEN, device_scale_factor=1)
         try:
             context.add_init_script(INIT_SCRIPT)
             yield context
@@ -456,10 +458,8 @@ def drag_slider_to(page, fraction, steps=6):
     """Drag the marked slider's handle with the mouse to ``fraction`` of its track (0..1)."""
     handle = page.locator("[data-crane-test=slider] .noUi-handle").first
     track = page.locator("[data-crane-test=slider] .noUi-target, [data-crane-test=slider] .slider").first
-    hb, height = handle.bounding_box(), page.viewport_size["height"]
-    if hb is None or hb["y"] < 0 or hb["y"] + hb["height"] > height:
-        scroll_to_slider(page)
-        hb = handle.bounding_box()
+    scroll_to_slider(page)  # in view of the notebook's scroller, not under its toolbar
+    hb = handle.bounding_box()
     tb = track.bounding_box()
     x0, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
     x1 = tb["x"] + fraction * tb["width"]
@@ -518,3 +518,238 @@ def parse_mm(text, keyword="peak girder deflection"):
         if m:
             return float(m.group(1)), len(m.group(2) or "")
     raise AssertionError(f"no value in mm in readout {text!r}")
+
+
+# -- what a student sees: every figure of a notebook ---------------------------------
+#: JupyterLab (a laptop screen, the file browser open) and the lecture page (a projector).
+LAB_SCREEN = {"width": 1366, "height": 768}
+LECTURE_SCREEN = {"width": 1280, "height": 720}
+THUMBNAIL_PX = (240, 160)   #: a figure smaller than this (w, h) [px] is a thumbnail
+BLANK_STD = 6.0             #: grey-level standard deviation below which a picture is blank
+LECTURE_TEXT_PX = 14.0      #: smallest text inside a figure on the lecture page [px]
+
+#: Kernel-side probe appended to a notebook run by nbclient: every open figure,
+#: its size in pixels and its smallest visible text in pixels (at the figure's dpi).
+FIGURE_PROBE = r'''
+import json as _json
+import matplotlib.pyplot as _plt
+from matplotlib.text import Text as _Text
+_probe = []
+for _num in _plt.get_fignums():
+    _fig = _plt.figure(_num)
+    _fig.draw_without_rendering()          # ticks exist only after a draw
+    _texts = [t for t in _fig.findobj(_Text)
+              if t.get_visible() and t.get_text().strip() and (t.axes is None or t.axes.get_visible())]
+    _sizes = [t.get_fontsize() for t in _texts]
+    _ticks = {id(t) for a in _fig.axes for t in a.get_xticklabels(which="both") + a.get_yticklabels(which="both")}
+    _ticks |= {id(t) for a in _fig.axes for t in a.findobj(_Text) if not a.axison}
+    _w, _h = _fig.get_size_inches() * _fig.dpi
+    _renderer = _fig.canvas.get_renderer()
+    _cut = []
+    for _t in (t for t in _texts if id(t) not in _ticks):  # over the figure's edge: cut off on screen
+        _e = _t.get_window_extent(_renderer)
+        if _e.x0 < -2 or _e.y0 < -2 or _e.x1 > _w + 2 or _e.y1 > _h + 2:
+            _cut.append(_t.get_text()[:40])
+    _probe.append({"width_px": round(float(_w)), "height_px": round(float(_h)), "texts_cut": _cut,
+                   "min_text_px": round(min(_sizes) * _fig.dpi / 72, 2) if _sizes else None})
+print("CRANE_FIGURES " + _json.dumps(_probe))
+'''
+
+
+def _widget_refs(value):
+    """Model ids referenced in a widget state value ("IPY_MODEL_<id>" strings)."""
+    if isinstance(value, str):
+        return [value[len("IPY_MODEL_"):]] if value.startswith("IPY_MODEL_") else []
+    if isinstance(value, dict):
+        return [ref for v in value.values() for ref in _widget_refs(v)]
+    if isinstance(value, (list, tuple)):
+        return [ref for v in value for ref in _widget_refs(v)]
+    return []
+
+
+def notebook_figures(path, env=None, timeout_s=180):
+    """What the notebook's own cells show, from a run in a fresh kernel (nbclient, no browser).
+
+    Returns ``{"count": n, "figures": [probe of each open figure]}``, where ``n``
+    is the number of figures displayed: matplotlib canvases (ipympl widgets)
+    reachable from a displayed widget, plus images in the outputs. This is
+    the number the browser must show; it comes from the notebook, not from a
+    hand-kept list.
+    """
+    import nbformat
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(path, as_version=4)
+    nb.cells.append(nbformat.v4.new_code_cell(FIGURE_PROBE))
+    saved = dict(os.environ)
+    os.environ.update({"MPLBACKEND": "module://ipympl.backend_nbagg", "CRANE_TESTING": "1", **(env or {})})
+    try:
+        NotebookClient(nb, timeout=timeout_s, kernel_name="python3", store_widget_state=True,
+                       resources={"metadata": {"path": str(Path(path).parent)}}).execute()
+    finally:
+        os.environ.clear()
+        os.environ.update(saved)
+    state = nb.metadata.get("widgets", {}).get("application/vnd.jupyter.widget-state+json", {}).get("state", {})
+    canvases, images, seen = set(), 0, set()
+
+    def walk(model_id):
+        if model_id in seen or model_id not in state:
+            return
+        seen.add(model_id)
+        model = state[model_id]
+        if model.get("model_module") == "jupyter-matplotlib" and model.get("model_name") == "MPLCanvasModel":
+            canvases.add(model_id)
+        for ref in _widget_refs(model.get("state", {})):
+            walk(ref)
+
+    for cell in nb.cells[:-1]:
+        for out in cell.get("outputs", []):
+            data = out.get("data", {})
+            view = data.get("application/vnd.jupyter.widget-view+json")
+            if view:
+                walk(view["model_id"])
+            elif "image/png" in data or "image/svg+xml" in data:
+                images += 1
+    probe = next(line for out in nb.cells[-1].outputs if out.get("output_type") == "stream"
+                 for line in out["text"].splitlines() if line.startswith("CRANE_FIGURES "))
+    return {"count": len(canvases) + images, "figures": json.loads(probe[len("CRANE_FIGURES "):])}
+
+
+#: Every figure on the page (ipympl canvases and images in outputs), what a
+#: student sees of it, and the layout around it. Marks each with data-crane-fig=i.
+FIGURES_SCRIPT = r"""
+() => {
+  const scroller = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer')
+                || document.scrollingElement || document.body;
+  const sr = scroller.getBoundingClientRect();
+  const visible = {top: Math.max(sr.top, 0), bottom: Math.min(sr.bottom, window.innerHeight),
+                   right: Math.min(sr.right, window.innerWidth)};
+  const rect = el => { const r = el.getBoundingClientRect();
+                       return {left: r.left, right: r.right, top: r.top, bottom: r.bottom, width: r.width, height: r.height}; };
+  const overlap = (a, b) => Math.max(0, Math.min(a.right, b.right) - Math.max(a.left, b.left))
+                           * Math.max(0, Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top));
+  const figs = [...document.querySelectorAll('.jupyter-matplotlib-canvas-div, .jp-OutputArea-output img')];
+  return {visibleHeight: visible.bottom - visible.top, scrollerRight: visible.right, figures: figs.map((el, i) => {
+    el.setAttribute('data-crane-fig', String(i));
+    const canvas = el.tagName === 'IMG' ? null : el.querySelector('canvas');
+    const r = rect(el);
+    const out = el.closest('.jp-OutputArea-output');
+    const outRect = out ? rect(out) : {right: window.innerWidth};
+    // the explorer: the nearest widget box around the figure that holds sliders
+    let box = el.parentElement, sliders = [];
+    while (box && box !== out) {
+      sliders = [...box.querySelectorAll('.widget-slider')];
+      if (sliders.length) break;
+      box = box.parentElement;
+    }
+    const spans = sliders.map(s => { const q = rect(s);
+      return {label: (s.querySelector('.widget-label') || {}).textContent || '',
+              span: Math.max(q.bottom, r.bottom) - Math.min(q.top, r.top)}; });
+    const mpl = el.closest('.jupyter-matplotlib');
+    const toolbar = mpl ? mpl.querySelector('.jupyter-matplotlib-toolbar') : null;
+    const tb = toolbar && getComputedStyle(toolbar).display !== 'none' ? rect(toolbar) : null;
+    return {index: i, kind: canvas ? 'canvas' : 'image', rect: r,
+            canvasPx: canvas ? [canvas.width, canvas.height] : [el.naturalWidth, el.naturalHeight],
+            cssScale: canvas ? r.width / (canvas.width / (window.devicePixelRatio || 1)) : r.width / (el.naturalWidth || 1),
+            outputRight: outRect.right, outputOverflow: out ? out.scrollWidth - out.clientWidth : 0,
+            sliders: spans, toolbarOverlapPx: tb ? overlap(tb, r) : 0};
+  })};
+}
+"""
+
+#: Labels, buttons and toggles in the outputs whose text does not fit (cut with an ellipsis).
+TRUNCATED_SCRIPT = r"""
+() => [...document.querySelectorAll('.jp-OutputArea-output .widget-label, .jp-OutputArea-output button, '
+                                     + '.jp-OutputArea-output .widget-toggle-button')]
+  .filter(e => e.offsetParent !== null && e.scrollWidth > e.clientWidth + 1)
+  .map(e => e.textContent.trim())
+"""
+
+
+def grey_spread(png):
+    """Standard deviation of the grey levels of a PNG picture (0 for a uniform picture)."""
+    from PIL import Image, ImageStat
+
+    return float(ImageStat.Stat(Image.open(io.BytesIO(png)).convert("L")).stddev[0])
+
+
+def figure_problems(info, png, visible_height, lecture=False):
+    """What is wrong with one figure as a student sees it (an empty list when nothing is).
+
+    ``info`` is one entry of :data:`FIGURES_SCRIPT`'s ``figures``; ``png`` an
+    element screenshot of it (None if none could be taken).
+    """
+    problems = []
+    w, h = info["rect"]["width"], info["rect"]["height"]
+    if w < THUMBNAIL_PX[0] or h < THUMBNAIL_PX[1] or min(info["canvasPx"] or [0]) <= 0:
+        problems.append(f"missing or a thumbnail: {w:.0f} x {h:.0f} px on screen, canvas {info['canvasPx']}")
+    elif png is None:
+        problems.append("no screenshot could be taken")
+    else:
+        spread = grey_spread(png)
+        if spread < BLANK_STD:
+            problems.append(f"blank: grey levels vary by {spread:.1f} (< {BLANK_STD})")
+    if info["rect"]["right"] > info["outputRight"] + 1 or info["outputOverflow"] > 1:
+        problems.append(f"cut off at the right: figure ends at {info['rect']['right']:.0f} px, "
+                        f"its output at {info['outputRight']:.0f} px")
+    for s in info["sliders"]:
+        if s["span"] > visible_height + 1:
+            problems.append(f"slider {s['label'].strip()!r} and its figure span {s['span']:.0f} px, "
+                            f"more than the {visible_height:.0f} px on screen")
+    if info["toolbarOverlapPx"] > 0:
+        problems.append(f"the toolbar covers {info['toolbarOverlapPx']:.0f} px^2 of the figure")
+    return problems
+
+
+def inspect_figures(page, out_dir, prefix):
+    """Every figure on the page: its info, its screenshot (saved as ``prefix_fig<i>.png``)."""
+    found = page.evaluate(FIGURES_SCRIPT)
+    shots = []
+    for info in found["figures"]:
+        try:
+            png = page.locator(f"[data-crane-fig='{info['index']}']").screenshot(timeout=10_000, animations="disabled")
+            (Path(out_dir) / f"{prefix}_fig{info['index']}.png").write_bytes(png)
+        except Exception:  # an element of size 0 cannot be photographed
+            png = None
+        shots.append(png)
+    found = {**page.evaluate(FIGURES_SCRIPT), "screenshots": shots}  # positions after the scrolling
+    return found
+
+
+@contextmanager
+def launch_browser(executable=None):
+    """A headless Chromium driven by Playwright; yields the Browser (one per
+    thread: Playwright's sync API cannot run two at once)."""
+    from playwright.sync_api import sync_playwright
+
+    executable = executable or find_chromium()
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=str(executable) if executable else None, headless=True,
+                                     args=CHROMIUM_ARGS)
+        try:
+            yield browser
+        finally:
+            browser.close()
+
+
+def new_context(browser, viewport):
+    """A fresh browser context (no cookies, no storage) with a screen of ``viewport``."""
+    context = browser.new_context(viewport=viewport, device_scale_factor=1)
+    context.add_init_script(INIT_SCRIPT)
+    return context
+
+
+def find_chromium():
+    """The browser to drive: ``$CRANE_CHROMIUM``, Debian's ``/usr/bin/chromium``, else
+    Playwright's own (``playwright install chromium``); None when there is none."""
+    for candidate in (os.environ.get("CRANE_CHROMIUM"), "/usr/bin/chromium"):
+        if candidate and Path(candidate).exists():
+            return Path(candidate)
+    try:
+        from playwright.sync_api import sync_playwright
+
+        with sync_playwright() as pw:
+            own = Path(pw.chromium.executable_path)
+        return own if own.exists() else None
+    except Exception:
+        return None

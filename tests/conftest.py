@@ -22,3 +22,19 @@ def _close_figures():
 
     if "matplotlib.pyplot" in sys.modules:
         sys.modules["matplotlib.pyplot"].close("all")
+
+
+@pytest.fixture(scope="session")
+def chromium():
+    """The browser for the browser tests; without one they skip with one line,
+    unless ``CRANE_REQUIRE_BROWSER=1`` (CI), where they fail."""
+    import browser_support
+
+    path = browser_support.find_chromium()
+    if path is None:
+        message = ("no Chromium for the browser tests: install Debian's chromium, or run "
+                   "`.venv/bin/python -m playwright install chromium`, or set CRANE_CHROMIUM")
+        if os.environ.get("CRANE_REQUIRE_BROWSER") == "1":
+            pytest.fail(message)
+        pytest.skip(message)
+    return path

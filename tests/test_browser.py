@@ -19,7 +19,8 @@ The servers run on a copy of ``notebooks/`` and ``data/`` in a temporary
 folder (no user file is modified or left with outputs) and are always
 stopped. Screenshots go to ``test-output/browser/``; one of each app is copied
 to ``docs/screenshots/``. Needs Debian's Chromium at /usr/bin/chromium
-(``CRANE_CHROMIUM`` overrides the path); run with ``pytest -m browser``.
+(``CRANE_CHROMIUM`` overrides the path, else Playwright's own browser; without
+any the tests skip, unless ``CRANE_REQUIRE_BROWSER=1``); run with ``pytest -m browser``.
 """
 import json
 import os
@@ -81,10 +82,10 @@ def workbook(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def browser(tmp_path_factory):
-    if not B.CHROMIUM.exists():
-        pytest.fail(f"{B.CHROMIUM} not found: install Debian's chromium (bash scripts/setup.sh test does)")
-    with B.launch_chromium(tmp_path_factory.mktemp("chromium-profile")) as context:
+def browser(chromium, tmp_path_factory):
+    """A laptop screen (1366 x 768), the size a student has."""
+    with B.launch_chromium(tmp_path_factory.mktemp("chromium-profile"), viewport=B.LAB_SCREEN,
+                           executable=chromium) as context:
         yield context
 
 
@@ -261,6 +262,7 @@ def lecture(workbook, tmp_path_factory, out_dir):
 def test_lecture_page_speed_slider_shows_the_codes_factors(lecture, page, out_dir):
     from crane.standards import fem1001_psi
 
+    page.set_viewport_size(B.LECTURE_SCREEN)  # a projector
     page.goto(f"{lecture.base}/")
     B.poll(lambda: page.evaluate(MARK_SPEED, SPEED_SLIDER), 120, "the speed slider and its readout", 0.3)
     code = ".jp-CodeCell .jp-InputArea, .jp-InputArea-editor, .cm-editor, .CodeMirror"

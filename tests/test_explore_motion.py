@@ -1,6 +1,7 @@
 """The helpers and explorers of notebooks 06 and 07 (``crane.explore_motion``), under Agg."""
 import contextlib
 import io
+import itertools
 import math
 import warnings
 
@@ -13,6 +14,7 @@ from crane.analysis import natural_frequencies
 from crane.errors import CraneInputError
 from crane.models import CraneModel
 from crane.solvers import solve
+from crane.widgets import SLIDERS
 
 
 # -- RK4 stability and convergence -------------------------------------------------
@@ -211,3 +213,105 @@ def test_sticky_axes_never_clip_the_current_curves(cls, name, values):
                 shown = (x >= ax.get_xlim()[0]) & (x <= ax.get_xlim()[1]) & np.isfinite(y)
                 edge = 0.01 * (hi - lo)  # a curve touching the frame looks cut by it
                 assert lo + edge < y[shown].min() and y[shown].max() < hi - edge, (name, value, ax.get_ylabel())
+
+
+# -- the floor under a lowering load (lifting height H) ------------------------------
+
+BOX = em.BRAKING_BOX
+CORNERS = [dict(zip(BOX, corner)) for corner in
+           itertools.product(*[(SLIDERS[n].min, SLIDERS[n].max) for n in BOX])]
+
+
+def _braking(p):
+    return solve(p, "braking", t_end=em.end_time(p, "braking"))
+
+
+def test_ground_clearance_table1_and_the_exact_height(table1):
+    c = em.ground_clearance(_braking(table1))
+    assert c["start_m"] == pytest.approx(table1.H - table1.l - table1.f_st - table1.q1_static, rel=1e-12)
+    assert c["sink_m"] == pytest.approx(0.408, abs=1e-3) and c["lowest_m"] == pytest.approx(0.086, abs=1e-3)
+    assert em.ground_advice(_braking(table1)) == []
+    # H moves nothing but the floor: at H_needed the lowest point touches the ground
+    long = table1.varied(t_k=2.0)
+    c = em.ground_clearance(_braking(long))
+    assert c["lowest_m"] < 0
+    at = _braking(long.with_values(H=c["H_needed_m"]))
+    assert at.summary.load_height_min_m == pytest.approx(0.0, abs=1e-12)
+    assert np.array_equal(at.x, _braking(long).x)
+
+
+def test_braking_height_leaves_room_at_every_slider_extreme(table1):
+    H = em.braking_height(table1)
+    assert H == 13.5 and H % em.HEIGHT_ROUNDING_M == 0
+    lowest = {tuple(c.values()): _braking(table1.varied(**c).with_values(H=H)).summary.load_height_min_m
+              for c in CORNERS}
+    assert len(lowest) == 16 and min(lowest.values()) >= 0, lowest
+    # and it is the smallest such height on its 0.5 m grid: the worst corner does not fit at H - 0.5
+    worst = min(lowest, key=lowest.get)
+    assert worst == (5.0, 2.0, 25.0, 0.5)
+    assert _braking(table1.varied(**dict(zip(BOX, worst))).with_values(H=H - 0.5)).summary.load_height_min_m < 0
+    assert em.braking_height(table1.with_values(H=14.0)) == 14.0  # never below the set's own H
+    assert em.braking_height(table1.with_values(H=1.6)) == 13.5   # a floor under the 2 m rope slider's reach
+
+
+@pytest.mark.parametrize("changes", [
+    dict(t_k=2.0), dict(speed=0.3), dict(rope_length=1.8), dict(t_k=5.0, speed=0.5, load=25.0, rope_length=2.0),
+    dict(t_k=3.0, load=1000.0), dict(t_k=1.5, speed=0.2, load=100.0, rope_length=0.25), dict(rope_length=2.0),
+    dict(t_k=5.0, speed=0.05, load=500.0, rope_length=1.0),
+])
+@pytest.mark.parametrize("H", [2.0, 3.0])
+def test_each_advised_change_keeps_the_load_above_the_ground(table1, changes, H):
+    p = table1.varied(**changes).with_values(H=H)
+    run = _braking(p)
+    advice = em.ground_advice(run)
+    if run.summary.load_height_min_m >= 0:
+        assert advice == []
+        return
+    assert advice and advice[0][0] == "H"
+    values = {**changes, "H": H}
+    for name, value in advice:
+        spec = SLIDERS[name]
+        assert spec.min <= value <= spec.max, (name, value)
+        assert abs((value - spec.min) / spec.step - round((value - spec.min) / spec.step)) < 1e-9  # on the grid
+        new = {**values, name: value}
+        q = table1.varied(**{k: v for k, v in new.items() if k != "H"}).with_values(H=new["H"])
+        assert _braking(q).summary.load_height_min_m >= 0, (name, value)
+    # the height is the least on the slider's grid that fits
+    H_adv = dict(advice)["H"]
+    below = table1.varied(**changes).with_values(H=round(H_adv - SLIDERS["H"].step, 10))
+    assert _braking(below).summary.load_height_min_m < 0
+
+
+def test_braking_explorer_default_floor_at_every_slider_extreme(table1):
+    with explorer(em.BrakingExplorer) as ex:
+        assert ex.sliders["H"].value == 13.5 and ex.result.params.H == 13.5
+        assert "11.586 m" in ex.readout.value  # Table 1's run, 13.5 m floor
+        for corner in CORNERS:
+            quiet_set(ex, **corner)
+            assert ex.result.summary.load_height_min_m >= 0, corner
+            assert "below the ground" not in ex.readout.value, corner
+        # on Table 1's 2 m floor the slowest run goes 11.4 m into the ground: the readout says what to change
+        quiet_set(ex, t_k=5.0, speed=0.5, load=25.0, rope_length=2.0, H=2.0)
+        assert "below the ground by 11.433 m: raise H to at least 13.5 m</span>" in ex.readout.value
+        quiet_set(ex, t_k=2.0, speed=0.14, load=250.0, rope_length=1.5)
+        text = ex.readout.value
+        assert ("below the ground by 0.322 m: raise H to at least 2.4 m, or shorten t<sub>k</sub> to 1.20 s, "
+                "or lower the speed to 0.08 m/s, or shorten the rope to 1.15 m (any one of these)") in text
+        q1 = np.array(ex.q1_line.get_ydata())
+        quiet_set(ex, H=2.4)  # the floor is geometry: the curves stay
+        assert "below the ground" not in ex.readout.value
+        assert np.array_equal(ex.q1_line.get_ydata(), q1)
+        case, values, params, _ = ex.describe()
+        assert values["H"] == (2.4, "m") and params["H"] == 2.4 and params["t_k"] == 2.0
+
+
+def test_braking_explorer_height_is_validated():
+    with pytest.raises(CraneInputError, match=r"H \(lifting height\) must be a finite number between 2 and 15 m, "
+                                              r"got 1.0 m"):
+        em.BrakingExplorer(H=1.0)
+    with pytest.raises(CraneInputError, match="between 2 and 15 m"):
+        em.BrakingExplorer(H=float("nan"))
+    with pytest.raises(CraneInputError, match="valid: t_k, rope_length, load, speed, H"):
+        em.BrakingExplorer(T=1.0)
+    with explorer(em.BrakingExplorer, H=2.0) as ex:
+        assert ex.result.params.H == 2.0 and "0.086 m" in ex.readout.value

@@ -51,5 +51,9 @@ assert abs(_meta["F_din"] - _q.F_din) < 1e-9 and abs(_meta["F_k"] - _q.F_k) < 1e
 assert b"F_din" in next(f for f in _files if f.suffix == ".pdf").read_bytes()
 assert "F_din" in next(f for f in _files if f.suffix == ".svg").read_text()
 _csv = next(f for f in _files if f.suffix == ".csv").read_text()
-assert f"# F_din = {_q.F_din!r}" in _csv and "lifting_q3_dot_m_s" in _csv
+# the header: 13 significant digits (no float noise) and the unit; it reads back within 1e-12
+from crane.exports import read_header as _read_header
+_head = _read_header(next(f for f in _files if f.suffix == ".csv"))
+assert _head["F_din"][1] == "N" and abs(_head["F_din"][0] - _q.F_din) <= 1e-12 * abs(_q.F_din), _head["F_din"]
+assert "lifting_q3_dot_m_s" in _csv
 print("05_drive_and_brake_forces checks passed")

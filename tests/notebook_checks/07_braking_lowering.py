@@ -8,9 +8,11 @@ import numpy as np
 from PIL import Image
 
 from crane.analysis import paper_stress_comparison
-from crane.explore_motion import end_time, girder_stress
+from crane.explore_motion import braking_height, end_time, girder_stress, ground_advice, ground_clearance
+from crane.exports import read_header
 from crane.parameters import CraneParameters
 from crane.solvers import solve
+from crane.widgets import SLIDERS
 
 P0 = CraneParameters.from_table1()
 
@@ -111,10 +113,91 @@ assert png.name.startswith("braking_t_k2s"), png.name
 with Image.open(png) as image:
     meta = json.loads(image.info["Description"])
 assert meta["t_k"] == 2.0 and abs(meta["F_k"] - P0.varied(t_k=2.0).F_k) < 1e-9 and meta["variant"] == "paper"
-csv = next(p for p in written if p.suffix == ".csv").read_text(encoding="utf-8")
-assert "# t_k = 2.0" in csv and "held" in csv
+csv_path = next(p for p in written if p.suffix == ".csv")
+csv = csv_path.read_text(encoding="utf-8")
+assert "# t_k = 2.0 s\n" in csv and "# H = 13.5 m\n" in csv and "# variant = 'paper'\n" in csv and "held" in csv
+header = read_header(csv_path)
+assert header["F_k"][1] == "N" and abs(header["F_k"][0] - P0.varied(t_k=2.0).F_k) <= 1e-12 * P0.F_k, header["F_k"]
+# the status line names the real folder (absolute) and the button keeps its label and icon
+folder = str(Path(os.environ["CRANE_EXPORT_DIR"]).resolve())
+assert folder in explorer.export_bar.status.value and png.name in explorer.export_bar.status.value
+assert explorer.export_bar.button.description == "Export PNG, PDF, SVG, CSV"
+assert explorer.export_bar.button.icon == "download"
 assert b'"t_k": 2.0' in next(p for p in written if p.suffix == ".pdf").read_bytes()
 assert '"t_k": 2.0' in next(p for p in written if p.suffix == ".svg").read_text(encoding="utf-8")
 explorer.set(t_k=1.0)
+
+# -- the floor: the default H leaves room for every slider extreme ------------------------
+import itertools
+import re
+
+H0 = braking_height(P0)
+assert H0 == 13.5 and explorer.sliders["H"].value == H0, (H0, explorer.sliders["H"].value)
+BOX = ("t_k", "rope_length", "load", "speed")
+corners = list(itertools.product(*[(SLIDERS[n].min, SLIDERS[n].max) for n in BOX]))
+assert len(corners) == 16
+lowest = {}
+for corner in corners:
+    explorer.set(**dict(zip(BOX, corner)))
+    assert explorer.result.params.H == H0
+    lowest[corner] = explorer.result.summary.load_height_min_m
+    assert lowest[corner] >= 0 and "below the ground" not in explorer.readout.value, (corner, lowest[corner])
+worst = min(lowest, key=lowest.get)
+assert worst == (5.0, 2.0, 25.0, 0.5) and lowest[worst] < 0.1, (worst, lowest[worst])  # the margin is small
+# on Table 1's floor the same run goes through the ground, and the readout says what to change
+explorer.set(**dict(zip(BOX, worst)), H=2.0)
+text = re.sub("<[^>]+>", "", explorer.readout.value)
+c = ground_clearance(explorer.result)
+assert c["lowest_m"] < -11.0, c
+assert f"below the ground by {-c['lowest_m']:.3f} m: raise H to at least 13.5 m" in text, text
+explorer.set(H=13.5)
+assert "below the ground" not in explorer.readout.value
+
+# -- the notebook's text: its numbers are what the package computes --------------------
+explorer.set(t_k=1.0, rope_length=1.5, load=250.0, speed=0.14, H=2.0)
+nb = json.loads(Path("07_braking_lowering.ipynb").read_text(encoding="utf-8"))
+md = "\n".join("".join(cell["source"]) for cell in nb["cells"] if cell["cell_type"] == "markdown")
+table1 = ground_clearance(explorer.result)
+assert f"sinks by about $v\\,t_{{stop}}/2$, in proportion to $v\\,t_k$: {table1['sink_m']:.2f} m with Table 1" in md
+assert f"leaves {table1['start_m']:.2f} m under the 1.5 m rope" in md
+assert table1["lowest_m"] >= 0  # Table 1's own run fits on Table 1's floor
+# the first slider steps that go below Table 1's floor, as the text says
+for name, fine, bad in (("t_k", 1.2, 1.25), ("speed", 0.16, 0.17), ("rope_length", 1.55, 1.6)):
+    explorer.set(**{name: fine})
+    assert explorer.result.summary.load_height_min_m >= 0, name
+    explorer.set(**{name: bad})
+    assert explorer.result.summary.load_height_min_m < 0 and "below the ground" in explorer.readout.value, name
+    explorer.set(t_k=1.0, rope_length=1.5, load=250.0, speed=0.14)
+assert "not from $t_k = 1.25$ s,\n$v = 0.17$ m/s or $l = 1.6$ m on" in md
+q_slow, r_slow = _independent(t_k=5.0, speed=0.5, load=25.0, rope_length=2.0)
+slow = ground_clearance(r_slow)
+assert f"sinks {slow['sink_m']:.2f} m in the {r_slow.summary.drum_stop_s:.1f} s until the drum stops" in md
+assert f"up to {slow['sink_m']:.1f} m at the sliders'" in md
+# Try this 1 and 2: t_k = 2 s on the explorer's floor, then on Table 1's
+explorer.set(t_k=2.0, H=H0)
+c13 = ground_clearance(explorer.result)
+assert f"sinks twice as far as with Table 1, {c13['sink_m']:.2f} m (from {c13['start_m']:.2f} m to " \
+       f"{c13['lowest_m']:.2f} m above the explorer's floor at $H = 13.5$ m)" in md
+explorer.set(H=2.0)
+c2 = ground_clearance(explorer.result)
+advice = dict(ground_advice(explorer.result))
+assert f"The load starts {c2['start_m']:.2f} m above the floor and sinks {c2['sink_m']:.2f} m" in md
+assert f"**{-c2['lowest_m']:.3f} m below the ground**" in md
+assert (f"raise $H$ to at least {advice['H']:.1f} m (the run needs {c2['H_needed_m']:.2f} m), or shorten $t_k$ to\n"
+        f"   {advice['t_k']:.2f} s, or lower the speed to {advice['speed']:.2f} m/s, or shorten the rope to "
+        f"{advice['rope_length']:.2f} m") in md
+text = re.sub("<[^>]+>", "", explorer.readout.value)
+assert (f"below the ground by {-c2['lowest_m']:.3f} m: raise H to at least {advice['H']:.1f} m, or shorten tk to "
+        f"{advice['t_k']:.2f} s, or lower the speed to {advice['speed']:.2f} m/s, or shorten the rope to "
+        f"{advice['rope_length']:.2f} m") in text, text
+for name, value in advice.items():  # each change alone brings the load back above the ground
+    explorer.set(**{name: value})
+    assert explorer.result.summary.load_height_min_m >= 0 and "below the ground" not in explorer.readout.value, name
+    explorer.set(t_k=2.0, rope_length=1.5, speed=0.14, H=2.0)
+# Try this 4: double the speed sinks as far as doubling t_k
+explorer.set(t_k=1.0, speed=0.28)
+assert abs(ground_clearance(explorer.result)["lowest_m"] - c2["lowest_m"]) < 5e-4
+assert f"on Table 1's 2 m it would go {-c2['lowest_m']:.3f} m into the ground" in md
+explorer.set(t_k=1.0, rope_length=1.5, load=250.0, speed=0.14, H=H0)
 
 print("median update time [ms]:", round(float(np.median(explorer.update_times_ms)), 1))
