@@ -1,8 +1,7 @@
 """Plot helpers: axis labels with units, engineering units on screen.
 
 No global style is changed: functions take an ``ax`` or return a new figure,
-and fonts for the lecture hall are passed per figure (:data:`LECTURE_RC` with
-``matplotlib.rc_context``).
+and the lecture page raises the text of each figure (:func:`lecture_text`).
 """
 import os
 
@@ -17,11 +16,6 @@ MAX_FIGURE_WIDTH_PX = 880
 #: Smallest text inside a figure on the lecture page [pt]: 14.6 px at 100 dpi,
 #: readable on a projector next to the page's 18-20 px text.
 LECTURE_MIN_TEXT_PT = 10.5
-
-#: rcParams for projection in a lecture hall; use ``with plt.rc_context(LECTURE_RC):``.
-LECTURE_RC = {"font.size": 16, "axes.titlesize": 18, "axes.labelsize": 17,
-              "xtick.labelsize": 15, "ytick.labelsize": 15, "legend.fontsize": 14,
-              "lines.linewidth": 2.5}
 
 LABELS = {
     "t": "Time $t$ [s]",

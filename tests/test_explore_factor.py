@@ -11,7 +11,6 @@ from crane import explore_factor as ef  # noqa: E402
 from crane import standards as st  # noqa: E402
 from crane.errors import CraneInputError  # noqa: E402
 from crane.liftoff import rope_factor_rigid_girder  # noqa: E402
-from crane.plotting import LECTURE_RC  # noqa: E402
 from crane.solvers import solve  # noqa: E402
 from crane.sweeps import sweep  # noqa: E402
 
@@ -253,11 +252,24 @@ def test_map_explorer_switches_maps(table1):
     assert case == "map_braking" and params["x"] == "t_k 0.2..5" and len(frame) == 144
 
 
-def test_figures_use_lecture_fonts(table1):
-    m = ef.MapExplorer(table1, n=8)
-    m.choice.value = "liftoff_rope"
-    m.fig.canvas.draw()
-    sizes = {t.get_fontsize() for t in m.ax.get_xticklabels()}
-    assert sizes == {LECTURE_RC["xtick.labelsize"]}
-    assert m.ax.xaxis.label.get_fontsize() == LECTURE_RC["axes.labelsize"]
-    assert {t.get_fontsize() for t in m.cbar.ax.get_yticklabels()} == {LECTURE_RC["ytick.labelsize"]}
+def _smallest_text_pt(fig):
+    from matplotlib.text import Text
+
+    fig.draw_without_rendering()
+    return min(t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip())
+
+
+@pytest.mark.parametrize("make", [lambda p: ef.FactorBars(p), lambda p: ef.SpeedExplorer(p),
+                                  lambda p: ef.MapExplorer(p, n=8)], ids=["bars", "speed", "map"])
+def test_lecture_page_raises_every_figure_text_to_the_floor(table1, monkeypatch, make):
+    """On the lecture page every text, also text made by an update, is >= LECTURE_MIN_TEXT_PT;
+    in JupyterLab the figures keep their smaller text (so the mode is what makes the difference)."""
+    from crane.plotting import LECTURE_MIN_TEXT_PT
+
+    monkeypatch.setenv("CRANE_LECTURE", "0")
+    assert _smallest_text_pt(make(table1).fig) < LECTURE_MIN_TEXT_PT
+    monkeypatch.setenv("CRANE_LECTURE", "1")
+    explorer = make(table1)
+    if isinstance(explorer, ef.MapExplorer):
+        explorer.choice.value = "liftoff_rope"   # new contour labels and legend
+    assert _smallest_text_pt(explorer.fig) >= LECTURE_MIN_TEXT_PT
