@@ -1,6 +1,7 @@
 """crane-dynamics: a bridge crane's girder, rope and hoist while the hoist starts and stops.
 
-The three-mass model of the paper (``../shared/paper``) in SI:
+The three-mass model of the paper "Mathematical modelling of bridge crane
+dynamics for the time of non-stationary regimes of working hoist mechanism" in SI:
 
 >>> from crane import CraneParameters, solve
 >>> result = solve(CraneParameters.from_table1(), "lifting")

@@ -16,8 +16,9 @@ three-mass machinery (:func:`girder_response`).
 
 References
 ----------
-.. [1] The paper of this workbook, ``shared/paper/bridge-crane-hoist-dynamics.md``,
-   eq. (4) and eqs. (5)-(6).
+.. [1] The paper of this workbook, "Mathematical modelling of bridge crane
+   dynamics for the time of non-stationary regimes of working hoist
+   mechanism", eq. (4) and eqs. (5)-(6).
 .. [2] D. J. Inman, *Engineering Vibration*, Sec. 1.6 (logarithmic decrement).
 
 No plotting or widgets here: numpy (and scipy's CubicSpline) in, numpy out.

@@ -23,8 +23,10 @@ in place (:class:`crane.widgets.LiveFigure`).
 
 References
 ----------
-.. [1] The paper of this workbook, ``shared/paper/bridge-crane-hoist-dynamics.md``.
-.. [2] ``shared/model-notes.md`` (misprints, slider propagation, the girder identity).
+.. [1] The paper of this workbook, "Mathematical modelling of bridge crane
+   dynamics for the time of non-stationary regimes of working hoist mechanism".
+.. [2] Notebook 04 and ``crane/derivation.py`` (misprints, the girder identity);
+   ``CraneParameters.varied`` (the slider rules).
 """
 import numpy as np
 

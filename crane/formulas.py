@@ -4,7 +4,7 @@ Source for every function, unless a docstring says otherwise:
 
 .. [1] "Mathematical modelling of bridge crane dynamics for the time of
    non-stationary regimes of working hoist mechanism" (the paper of this
-   workbook, ``../shared/paper/bridge-crane-hoist-dynamics.md``), Section 2.
+   workbook), Section 2.
 
 All arguments and results are SI; numpy arrays broadcast.
 """
