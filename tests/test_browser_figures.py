@@ -56,6 +56,15 @@ def _update_docs(shot, name):
         shutil.copyfile(shot, DOCS / name)
 
 
+def _screenshot(page, shot):
+    """The page with its first explorer (or first figure) in view, saved to ``shot``."""
+    page.evaluate("() => { const s = document.querySelector('.jp-OutputArea-output .widget-slider, .widget-slider')"
+                  " || document.querySelector('[data-crane-fig]'); if (s) s.scrollIntoView({block: 'start'}); }")
+    time.sleep(0.5)
+    page.screenshot(path=shot)
+    _update_docs(shot, shot.name)
+
+
 @pytest.fixture(scope="module")
 def out_dir():
     OUT.mkdir(parents=True, exist_ok=True)
@@ -166,13 +175,7 @@ def test_jupyterlab_shows_every_figure(name, jupyterlab, lab_browser, expected, 
         B.wait_kernel_idle(page, timeout_s=180)
         figures, problems = _check_page(page, want, out_dir, f"lab_{name[:2]}", lecture=False)
         _record("jupyterlab", name, len(figures))
-        # the first explorer (or the first figure) in view, for the screenshot
-        page.evaluate("() => { const s = document.querySelector('.jp-OutputArea-output .widget-slider')"
-                      " || document.querySelector('[data-crane-fig]'); if (s) s.scrollIntoView({block: 'start'}); }")
-        time.sleep(0.5)
-        shot = out_dir / f"jupyterlab_{name[:2]}.png"
-        page.screenshot(path=shot)
-        _update_docs(shot, shot.name)
+        _screenshot(page, out_dir / f"jupyterlab_{name[:2]}.png")
         assert not problems, f"{name} in JupyterLab:\n  " + "\n  ".join(problems)
     finally:
         page.close()
@@ -194,12 +197,7 @@ def test_lecture_page_shows_every_figure(name, workbook, lecture_browser, expect
                    f"{want['count']} figures on the lecture page", 0.5)
             figures, problems = _check_page(page, want, out_dir, f"lecture_{name[:2]}", lecture=True)
             _record("lecture", name, len(figures))
-            page.evaluate("() => { const s = document.querySelector('.widget-slider')"
-                          " || document.querySelector('[data-crane-fig]'); if (s) s.scrollIntoView({block: 'start'}); }")
-            time.sleep(0.5)
-            shot = out_dir / f"lecture_{name[:2]}.png"
-            page.screenshot(path=shot)
-            _update_docs(shot, shot.name)
+            _screenshot(page, out_dir / f"lecture_{name[:2]}.png")
             assert not problems, f"{name} on the lecture page:\n  " + "\n  ".join(problems)
         finally:
             page.close()
