@@ -1,4 +1,4 @@
-"""Time the sweeps of crane.sweeps: 50 × 50 and 100 × 100 grids (not a test).
+"""Time the sweeps of crane.numerics.sweeps: 50 × 50 and 100 × 100 grids (not a test).
 
 Run ``python benchmarks/sweep_timing.py`` (add ``--quick`` for the lifting
 T × load grid alone). Prints the median wall-clock time of a few runs and the
@@ -16,10 +16,10 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from crane.parameters import CraneParameters  # noqa: E402
-from crane.sweeps import sweep  # noqa: E402
+from crane.params.parameters import CraneParameters  # noqa: E402
+from crane.numerics.sweeps import sweep  # noqa: E402
 
-#: Grids over the workbook's slider ranges (crane.widgets.SLIDERS).
+#: Grids over the workbook's slider ranges (crane.notebook.widgets.SLIDERS).
 GRIDS = {
     "lifting, T x load, paper (closed form)":
         ("lifting", dict(), lambda n: dict(T=np.linspace(0.2, 3.0, n), load=np.linspace(50.0, 1000.0, n))),

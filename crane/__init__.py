@@ -14,9 +14,9 @@ Modules: ``parameters`` (Table 1, validation, slider rules), ``formulas``
 ``derivation`` (sympy), ``plotting``, ``widgets``, ``cli``. Importing the
 package has no side effects.
 """
-from .errors import CraneInputError, DataFileError
-from .parameters import CraneParameters
-from .solvers import solve
+from crane.params.errors import CraneInputError, DataFileError
+from crane.params.parameters import CraneParameters
+from crane.numerics.solvers import solve
 
 __all__ = ["CraneParameters", "CraneInputError", "DataFileError", "solve"]
 __version__ = "0.1.0"

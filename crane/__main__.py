@@ -1,6 +1,6 @@
-"""``python -m crane``: see :mod:`crane.cli`."""
+"""``python -m crane``: see :mod:`crane.cli.main`."""
 import sys
 
-from .cli import main
+from crane.cli.main import main
 
 sys.exit(main())

@@ -5,7 +5,7 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 
 import pytest  # noqa: E402
 
-from crane.parameters import CraneParameters  # noqa: E402
+from crane.params.parameters import CraneParameters  # noqa: E402
 
 
 @pytest.fixture(scope="session")

@@ -3,10 +3,11 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from crane import derivation as d
-from crane.analysis import natural_frequencies, paper_stress_comparison, stress
-from crane.models import CraneModel
-from crane.solvers import solve
+from crane.physics import derivation as d
+from crane.analysis.modes import natural_frequencies
+from crane.analysis.stress import paper_stress_comparison, stress
+from crane.physics.model import CraneModel
+from crane.numerics.solvers import solve
 
 
 @pytest.mark.parametrize("case", ["lifting", "braking"])
@@ -42,7 +43,7 @@ def test_free_vibration_matches_the_eigenfrequency(table1):
     p = table1.with_values(b1=0.0, b2=0.0, F_din=0.0)
     model = CraneModel(p, "lifting")
     modes = natural_frequencies(model)
-    from crane.solvers import run_model
+    from crane.numerics.solvers import run_model
 
     class Released(CraneModel):
         def initial_state(self):

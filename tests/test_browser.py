@@ -31,9 +31,9 @@ import time
 import pytest
 
 import browser_support as B
-from crane.parameters import CraneParameters
-from crane.solvers import solve
-from crane.units import MM
+from crane.params.parameters import CraneParameters
+from crane.numerics.solvers import solve
+from crane.params.units import MM
 
 pytestmark = pytest.mark.browser
 
@@ -260,7 +260,7 @@ def lecture(workbook, tmp_path_factory, out_dir):
 
 
 def test_lecture_page_speed_slider_shows_the_codes_factors(lecture, page, out_dir):
-    from crane.standards import fem1001_psi
+    from crane.analysis.standards import fem1001_psi
 
     page.set_viewport_size(B.LECTURE_SCREEN)  # a projector
     page.goto(f"{lecture.base}/")

@@ -6,8 +6,8 @@ import sys
 import pandas as pd
 import pytest
 
-from crane.cli import main
-from crane.solvers import solve
+from crane.cli.main import main
+from crane.numerics.solvers import solve
 
 KEYS = {"case", "method", "variant", "q1_static_m", "q1_max_m", "t_q1_max_s", "psi_girder",
         "rope_force_max_N", "psi_rope", "drum_stop_s", "parameters"}
@@ -100,7 +100,7 @@ def test_csv_is_written_and_never_overwritten(capsys, tmp_path):
 
 
 def test_simulate_liftoff_has_the_same_keys_plus_liftoff_time(capsys):
-    from crane.parameters import CraneParameters
+    from crane.params.parameters import CraneParameters
 
     for drive in ("speed", "force"):
         code, out, _ = run(capsys, "simulate", "liftoff", "--json", "--drive", drive)

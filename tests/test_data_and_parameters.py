@@ -3,9 +3,9 @@ import math
 
 import pytest
 
-from crane.data import TABLE1_CSV, load_table1, read_table1, table1_frame
-from crane.errors import CraneInputError, DataFileError
-from crane.parameters import FIELDS, CraneParameters
+from crane.params.table1 import TABLE1_CSV, load_table1, read_table1, table1_frame
+from crane.params.errors import CraneInputError, DataFileError
+from crane.params.parameters import FIELDS, CraneParameters
 
 
 def test_table1_in_si_as_the_notes_convert_it(table1):

@@ -1,18 +1,18 @@
-"""The single-mass oscillator of crane.decay: closed form, girder equation, δ measurement."""
+"""The single-mass oscillator of crane.physics.decay: closed form, girder equation, δ measurement."""
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from crane import decay as d
-from crane.errors import CraneInputError
-from crane.formulas import girder_damping
-from crane.solvers import solve
+from crane.physics import decay as d
+from crane.params.errors import CraneInputError
+from crane.physics.formulas import girder_damping
+from crane.numerics.solvers import solve
 
 M1, C1, B1 = 75.0, 1.89e6, 1.2e4  # Table 1 girder, SI
 
 
 def synthetic_decay(t, zeta, omega_n, amplitude=1.0, phase=0.3):
-    """A e^{−ζω t} cos(ω_d t − φ): a decay with known δ, independent of crane.decay."""
+    """A e^{−ζω t} cos(ω_d t − φ): a decay with known δ, independent of crane.physics.decay."""
     omega_d = omega_n * np.sqrt(1 - zeta**2)
     return amplitude * np.exp(-zeta * omega_n * t) * np.cos(omega_d * t - phase)
 

@@ -7,11 +7,11 @@ import re
 import matplotlib.pyplot as plt
 import pytest
 
-from crane.exports import HEADER_DIGITS, export_figure, header_line, header_value, read_header
-from crane.parameters import FIELDS
-from crane.results import SUMMARY_DISPLAY, Summary
-from crane.solvers import solve
-from crane.widgets import ExportBar
+from crane.figures.exports import HEADER_DIGITS, export_figure, header_line, header_value, read_header
+from crane.params.parameters import FIELDS
+from crane.numerics.results import SUMMARY_DISPLAY, Summary
+from crane.numerics.solvers import solve
+from crane.notebook.widgets import ExportBar
 
 
 # -- Summary: a table in a notebook, aligned text elsewhere -----------------------------

@@ -1,4 +1,4 @@
-"""The helpers and explorers of notebook 08 (``crane.explore_factor``), under Agg."""
+"""The helpers and explorers of notebook 08 (``crane.notebook.factor``), under Agg."""
 import math
 
 import matplotlib
@@ -7,12 +7,12 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from crane import explore_factor as ef  # noqa: E402
-from crane import standards as st  # noqa: E402
-from crane.errors import CraneInputError  # noqa: E402
-from crane.liftoff import rope_factor_rigid_girder  # noqa: E402
-from crane.solvers import solve  # noqa: E402
-from crane.sweeps import sweep  # noqa: E402
+from crane.notebook import factor as ef  # noqa: E402
+from crane.analysis import standards as st  # noqa: E402
+from crane.params.errors import CraneInputError  # noqa: E402
+from crane.physics.liftoff import rope_factor_rigid_girder  # noqa: E402
+from crane.numerics.solvers import solve  # noqa: E402
+from crane.numerics.sweeps import sweep  # noqa: E402
 
 
 def _solve(q, key):
@@ -264,7 +264,7 @@ def _smallest_text_pt(fig):
 def test_lecture_page_raises_every_figure_text_to_the_floor(table1, monkeypatch, make):
     """On the lecture page every text, also text made by an update, is >= LECTURE_MIN_TEXT_PT;
     in JupyterLab the figures keep their smaller text (so the mode is what makes the difference)."""
-    from crane.plotting import LECTURE_MIN_TEXT_PT
+    from crane.figures.plotting import LECTURE_MIN_TEXT_PT
 
     monkeypatch.setenv("CRANE_LECTURE", "0")
     assert _smallest_text_pt(make(table1).fig) < LECTURE_MIN_TEXT_PT

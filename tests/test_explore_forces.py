@@ -1,17 +1,17 @@
-"""Helpers and explorers of notebooks 03-05 (crane.explore_forces)."""
+"""Helpers and explorers of notebooks 03-05 (crane.notebook.forces)."""
 import json
 
 import numpy as np
 import pytest
 import sympy as sp
 
-from crane import derivation
-from crane import explore_forces as ef
-from crane.decay import decrement_from_damping_ratio, free_decay
-from crane.errors import CraneInputError
-from crane.formulas import damping_ratio, drive_force
-from crane.models import CraneModel, KINEMATICS
-from crane.solvers import solve
+from crane.physics import derivation
+from crane.notebook import forces as ef
+from crane.physics.decay import decrement_from_damping_ratio, free_decay
+from crane.params.errors import CraneInputError
+from crane.physics.formulas import damping_ratio, drive_force
+from crane.physics.model import CraneModel, KINEMATICS
+from crane.numerics.solvers import solve
 
 
 def q3dot_at(result, t0):

@@ -1,4 +1,4 @@
-"""The helpers and explorers of notebooks 06 and 07 (``crane.explore_motion``), under Agg."""
+"""The helpers and explorers of notebooks 06 and 07 (``crane.notebook.motion``), under Agg."""
 import contextlib
 import io
 import itertools
@@ -9,12 +9,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from crane import explore_motion as em
-from crane.analysis import natural_frequencies
-from crane.errors import CraneInputError
-from crane.models import CraneModel
-from crane.solvers import solve
-from crane.widgets import SLIDERS
+from crane.notebook import motion as em
+from crane.analysis.modes import natural_frequencies
+from crane.params.errors import CraneInputError
+from crane.physics.model import CraneModel
+from crane.numerics.solvers import solve
+from crane.notebook.widgets import SLIDERS
 
 
 # -- RK4 stability and convergence -------------------------------------------------

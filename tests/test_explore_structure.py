@@ -6,12 +6,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from crane import explore_structure as X
-from crane import formulas
-from crane.analysis import natural_frequencies
-from crane.models import CraneModel
-from crane.parameters import CraneParameters
-from crane.solvers import solve
+from crane.notebook import structure as X
+from crane.physics import formulas
+from crane.analysis.modes import natural_frequencies
+from crane.physics.model import CraneModel
+from crane.params.parameters import CraneParameters
+from crane.numerics.solvers import solve
 
 
 

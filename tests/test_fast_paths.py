@@ -2,10 +2,10 @@
 import numpy as np
 from scipy.linalg import expm
 
-from crane.bench import reference_q1
-from crane.models import CraneModel
-from crane.solvers import solve
-from crane.solvers.exact import augmented, propagate
+from crane.cli.bench import reference_q1
+from crane.physics.model import CraneModel
+from crane.numerics.solvers import solve
+from crane.numerics.exact import augmented, propagate
 
 
 def test_doubling_equals_step_by_step(table1):

@@ -1,17 +1,15 @@
-"""The report figures of ``crane.figures`` and ``python -m crane figures``."""
+"""The report figures of ``crane.figures.report`` and ``python -m crane figures``."""
 import json
-import sys
 import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
 from PIL import Image
 
-import crane
-from crane import figures
-from crane.cli import main
-from crane.errors import CraneInputError
-from crane.figures import report_figures, write_report_figures
+from crane.figures import report as figures
+from crane.cli.main import main
+from crane.params.errors import CraneInputError
+from crane.figures.report import report_figures, write_report_figures
 
 BASE = ("fig5_lifting_q1", "fig6_braking_q1", "rope_force", "lifting_vs_braking")
 
@@ -33,21 +31,11 @@ def test_files_appear_for_every_figure_and_format(written):
     assert all(p.stat().st_size > 1000 for p in paths)
 
 
-def test_schematics_are_included_when_the_module_exists(written):
+def test_schematics_are_included(written):
     _, paths = written
-    try:
-        import crane.schematics  # noqa: F401
-    except ImportError:
-        pytest.skip("crane.schematics is not installed")
     stems = {p.stem for p in paths}
     assert {"fig1_bridge_crane", "fig2_lifting_model", "fig3_vertical_plan", "fig4_lowering_model"} <= stems
 
-
-def test_a_missing_schematics_module_does_not_break(monkeypatch):
-    monkeypatch.setitem(sys.modules, "crane.schematics", None)  # import now raises ImportError
-    monkeypatch.delattr(crane, "schematics", raising=False)
-    names = [name for name, *_ in report_figures()]
-    assert tuple(names) == BASE
 
 
 def _png_parameters(path):
@@ -143,7 +131,7 @@ def test_the_figures_plot_the_solution_of_their_case(table1):
     """Fig. 5 draws lifting's q1 [mm], Fig. 6 braking's, the rope figure S [kN]."""
     from matplotlib.figure import Figure
 
-    from crane.solvers import solve
+    from crane.numerics.solvers import solve
 
     lifting, braking = solve(table1, "lifting"), solve(table1, "braking")
     for draw, result in ((figures.draw_fig5_lifting_q1, lifting), (figures.draw_fig6_braking_q1, braking)):

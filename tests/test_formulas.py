@@ -4,7 +4,7 @@ import re
 import numpy as np
 import pytest
 
-from crane import formulas as f
+from crane.physics import formulas as f
 
 
 def test_eq1_reduced_mass():
@@ -90,7 +90,7 @@ def test_eqs6_to_9_chain_gives_forces():
     (lambda: f.reduced_girder_mass(True, 10.0), "m_nk must be a finite number > 0 kg, got True"),
 ])
 def test_formulas_reject_bad_input(call, message):
-    from crane.errors import CraneInputError
+    from crane.params.errors import CraneInputError
 
     with pytest.raises(CraneInputError, match=re.escape(message)):
         call()

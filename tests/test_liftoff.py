@@ -1,17 +1,17 @@
-"""Lift-off from the ground (crane.liftoff): physics, closed forms, solvers."""
+"""Lift-off from the ground (crane.physics.liftoff): physics, closed forms, solvers."""
 import math
 
 import numpy as np
 import pytest
 from scipy.linalg import expm
 
-from crane.errors import CraneInputError
-from crane.liftoff import (
+from crane.params.errors import CraneInputError
+from crane.physics.liftoff import (
     LiftoffModel, liftoff_time_bound, liftoff_time_quasistatic, liftoff_time_speed_drive,
     liftoff_time_static, rope_factor_rigid_girder, speed_drive_ground_rope_force,
 )
-from crane.solvers import run_model, solve
-from crane.solvers.exact import augmented
+from crane.numerics.solvers import run_model, solve
+from crane.numerics.exact import augmented
 
 DRIVES = ("speed", "force")
 METHODS = ("exact", "rk4", "scipy")

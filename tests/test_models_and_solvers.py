@@ -3,10 +3,10 @@ energy, convergence, agreement between methods."""
 import numpy as np
 import pytest
 
-from crane.analysis import energy_balance
-from crane.errors import CraneInputError
-from crane.models import CraneModel, first_order
-from crane.solvers import solve
+from crane.numerics.results import energy_balance
+from crane.params.errors import CraneInputError
+from crane.physics.model import CraneModel, first_order
+from crane.numerics.solvers import solve
 
 CASES = ["lifting", "braking"]
 VARIANTS = ["paper", "rope-loaded"]

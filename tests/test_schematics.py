@@ -4,10 +4,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from crane import schematics as S
-from crane.errors import CraneInputError
-from crane.parameters import CraneParameters
-from crane.solvers import solve
+from crane.figures import schematics as S
+from crane.params.errors import CraneInputError
+from crane.params.parameters import CraneParameters
+from crane.numerics.solvers import solve
 
 
 

@@ -1,4 +1,4 @@
-"""Tests of crane.standards (hoisting dynamic factors) and its command line glue."""
+"""Tests of crane.analysis.standards (hoisting dynamic factors) and its command line glue."""
 import csv
 import dataclasses
 import doctest
@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import crane.standards as std
-from crane.cli_standards import main
-from crane.errors import CraneInputError, DataFileError
+import crane.analysis.standards as std
+from crane.cli.standards import main
+from crane.params.errors import CraneInputError, DataFileError
 
 ROWS = std.load_standards()
 
@@ -377,7 +377,7 @@ def test_import_has_no_plotting_and_reads_no_file():
     code = ("import sys, builtins, pathlib; opened = []; "
             "real = pathlib.Path.read_text; "
             "pathlib.Path.read_text = lambda self, *a, **k: opened.append(self) or real(self, *a, **k); "
-            "import crane.standards, crane.cli_standards; "
+            "import crane.analysis.standards, crane.cli.standards; "
             "print('matplotlib' in sys.modules, len([p for p in opened if p.suffix == '.csv']))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          cwd=Path(std.__file__).resolve().parent.parent, check=True).stdout.split()

@@ -1,8 +1,8 @@
-"""Sweeps (crane.sweeps) agree point by point with single simulations (correctness only).
+"""Sweeps (crane.numerics.sweeps) agree point by point with single simulations (correctness only).
 
 Tolerance. A single simulation samples every dt and refines the largest
 sample with a cubic Hermite interpolant evaluated on 65 points
-(crane.results.hermite_peak). For an oscillation of amplitude R and angular
+(crane.numerics.results.hermite_peak). For an oscillation of amplitude R and angular
 frequency ω its error is at most the interpolation error (ω dt)^4/384 R plus
 the grid error ½ (ω dt/64)² R / 4 of the 65 points; R is at most the peak
 itself. The sweep refines its peaks to round-off, so the two must agree to
@@ -15,12 +15,12 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
-from crane.analysis import natural_frequencies
-from crane.errors import CraneInputError
-from crane.liftoff import LiftoffModel
-from crane.models import CraneModel
-from crane.solvers import DEFAULT_T_END, solve
-from crane.sweeps import (
+from crane.analysis.modes import natural_frequencies
+from crane.params.errors import CraneInputError
+from crane.physics.liftoff import LiftoffModel
+from crane.physics.model import CraneModel
+from crane.numerics.solvers import DEFAULT_T_END, solve
+from crane.numerics.sweeps import (
     _augment, _taylor_matrix, sweep, sweep_speed_rope_length, sweep_T_load, sweep_tk_speed, vary_grid,
 )
 

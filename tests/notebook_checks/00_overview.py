@@ -11,7 +11,7 @@ assert (_c1["printed"], _c1["printed unit"], _c1["SI"], _c1["SI unit"]) == (18.9
 assert sorted(_t1[_t1["symbol"] == "m3"]["case"]) == ["braking", "lifting"]
 
 # dragging the frame slider moves the picture: m1 down by scale*q1, the time label follows
-_ref_bottom = 4.6   # m1's bottom at q = 0 [drawing units] (crane.schematics.M1_BOTTOM)
+_ref_bottom = 4.6   # m1's bottom at q = 0 [drawing units] (crane.figures.schematics.M1_BOTTOM)
 for _i in (0, 5, 60, anim.n_frames - 1):
     anim.slider.value = _i
     _k = anim.indices[_i]

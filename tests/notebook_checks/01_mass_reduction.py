@@ -9,7 +9,7 @@ from pathlib import Path as _Path
 import numpy as _np
 from PIL import Image as _Image
 
-from crane.solvers import solve as _solve
+from crane.numerics.solvers import solve as _solve
 
 
 def _readout_numbers():

@@ -5,8 +5,8 @@ import re as _re
 
 import numpy as _np
 
-from crane.analysis import natural_frequencies as _natural_frequencies
-from crane.models import CraneModel as _CraneModel
+from crane.analysis.modes import natural_frequencies as _natural_frequencies
+from crane.physics.model import CraneModel as _CraneModel
 
 
 def _readout():

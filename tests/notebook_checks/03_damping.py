@@ -6,14 +6,14 @@ import re as _re
 import numpy as _np
 from PIL import Image as _Image
 
-from crane.parameters import CraneParameters as _CP
-from crane.solvers import solve as _solve
+from crane.params.parameters import CraneParameters as _CP
+from crane.numerics.solvers import solve as _solve
 
 _p = _CP.from_table1()
 
 
 def _girder_decay(t, m1, c1, zeta, x0):
-    """Exact free decay written out here, independent of crane.decay."""
+    """Exact free decay written out here, independent of crane.physics.decay."""
     wn = _np.sqrt(c1 / m1)
     wd = wn * _np.sqrt(1 - zeta**2)
     return x0 * _np.exp(-zeta * wn * t) * (_np.cos(wd * t) + zeta / _np.sqrt(1 - zeta**2) * _np.sin(wd * t))

@@ -3,8 +3,8 @@ import re as _re
 
 import numpy as _np
 
-from crane.parameters import CraneParameters as _CP
-from crane.solvers import solve as _solve
+from crane.params.parameters import CraneParameters as _CP
+from crane.numerics.solvers import solve as _solve
 
 _p = _CP.from_table1()
 _paper_before = explorer.lines["paper"].get_ydata().copy()

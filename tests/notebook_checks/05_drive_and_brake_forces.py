@@ -5,8 +5,8 @@ import re as _re
 import numpy as _np
 from PIL import Image as _Image
 
-from crane.parameters import CraneParameters as _CP
-from crane.solvers import solve as _solve
+from crane.params.parameters import CraneParameters as _CP
+from crane.numerics.solvers import solve as _solve
 
 _p = _CP.from_table1()
 
@@ -52,7 +52,7 @@ assert b"F_din" in next(f for f in _files if f.suffix == ".pdf").read_bytes()
 assert "F_din" in next(f for f in _files if f.suffix == ".svg").read_text()
 _csv = next(f for f in _files if f.suffix == ".csv").read_text()
 # the header: 13 significant digits (no float noise) and the unit; it reads back within 1e-12
-from crane.exports import read_header as _read_header
+from crane.figures.exports import read_header as _read_header
 _head = _read_header(next(f for f in _files if f.suffix == ".csv"))
 assert _head["F_din"][1] == "N" and abs(_head["F_din"][0] - _q.F_din) <= 1e-12 * abs(_q.F_din), _head["F_din"]
 assert "lifting_q3_dot_m_s" in _csv

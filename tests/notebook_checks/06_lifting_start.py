@@ -7,10 +7,10 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from crane.explore_motion import end_time, girder_stress, stiffest_mode
-from crane.models import CraneModel
-from crane.parameters import CraneParameters
-from crane.solvers import solve
+from crane.notebook.motion import end_time, girder_stress, stiffest_mode
+from crane.physics.model import CraneModel
+from crane.params.parameters import CraneParameters
+from crane.numerics.solvers import solve
 
 P0 = CraneParameters.from_table1()
 

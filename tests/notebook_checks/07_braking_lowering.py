@@ -7,12 +7,12 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from crane.analysis import paper_stress_comparison
-from crane.explore_motion import braking_height, end_time, girder_stress, ground_advice, ground_clearance
-from crane.exports import read_header
-from crane.parameters import CraneParameters
-from crane.solvers import solve
-from crane.widgets import SLIDERS
+from crane.analysis.stress import paper_stress_comparison
+from crane.notebook.motion import braking_height, end_time, girder_stress, ground_advice, ground_clearance
+from crane.figures.exports import read_header
+from crane.params.parameters import CraneParameters
+from crane.numerics.solvers import solve
+from crane.notebook.widgets import SLIDERS
 
 P0 = CraneParameters.from_table1()
 

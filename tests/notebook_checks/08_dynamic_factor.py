@@ -1,7 +1,7 @@
 # Checks for notebooks/08_dynamic_factor.ipynb, run in its kernel after the notebook.
 # The explorers are `bars` (FactorBars), `speeds` (SpeedExplorer) and `maps` (MapExplorer);
 # `numbers` holds the paper's claim. Expected values are computed here, independently,
-# with crane.solvers.solve, crane.sweeps.sweep and crane.standards.
+# with crane.numerics.solvers.solve, crane.numerics.sweeps.sweep and crane.analysis.standards.
 import json
 import os
 from pathlib import Path
@@ -9,11 +9,11 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from crane import standards as st
-from crane.explore_factor import PLOTTED_CODES
-from crane.parameters import CraneParameters
-from crane.solvers import solve
-from crane.sweeps import sweep
+from crane.analysis import standards as st
+from crane.notebook.factor import PLOTTED_CODES
+from crane.params.parameters import CraneParameters
+from crane.numerics.solvers import solve
+from crane.numerics.sweeps import sweep
 
 P0 = CraneParameters.from_table1()
 

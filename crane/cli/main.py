@@ -1,0 +1,220 @@
+"""The command line, ``python -m crane``.
+
+Subcommands: ``params`` (Table 1 in SI with derived quantities), ``simulate``
+(one case, a readable table or ``--json``), ``standards`` (the codes' hoisting
+factors) and ``figures`` (the standard report figures without Jupyter).
+A bad value exits with status 2 and one line that names the option, the
+value, the unit and what is allowed.
+"""
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+from crane.params.errors import CraneInputError
+from crane.params.parameters import FIELDS, CraneParameters
+
+#: Paper symbols accepted by ``--set`` and the parameter field each sets.
+SET_NAMES = {
+    "m1": "m1", "m2": "m2", "c1": "c1", "c_ue": "c_ue", "b1": "b1", "b2": "b2",
+    "F_din": "F_din", "F_k": "F_k", "T": "T", "t_k": "t_k", "v_diz": "v_diz",
+    "H": "H", "l": "l", "g": "g",
+}
+CASE_CHOICES = ("lifting", "braking", "liftoff")
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports a bad option in one line with exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _number(name, unit, allowed="> 0", zero_ok=False):
+    """An argparse type: a finite float > 0 (or >= 0), with a message naming the unit."""
+    def convert(text):
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"{name} must be a finite number {allowed} {unit}, got {text!r}") from None
+        if not math.isfinite(value) or value < 0 or (value == 0 and not zero_ok):
+            raise argparse.ArgumentTypeError(
+                f"{name} must be a finite number {allowed} {unit}, got {text} {unit}")
+        return value
+    return convert
+
+
+def build_parser():
+    parser = _Parser(prog="python -m crane", description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    p = sub.add_parser("params", help="Table 1 in SI with the derived quantities")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+    s = sub.add_parser("simulate", help="simulate one case")
+    s.add_argument("case", choices=CASE_CHOICES)
+    s.add_argument("--T", type=_number("--T", "s"), metavar="S", help="acceleration time [s]")
+    s.add_argument("--t-k", type=_number("--t-k", "s"), metavar="S", help="braking time [s]")
+    s.add_argument("--rope-length", type=_number("--rope-length", "m"), metavar="M", help="rope length [m]")
+    s.add_argument("--load", type=_number("--load", "kg"), metavar="KG", help="load mass m2 [kg]")
+    s.add_argument("--speed", type=_number("--speed", "m/s"), metavar="M/S", help="hoisting speed [m/s]")
+    s.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="override a parameter in SI after the slider rules: " + ", ".join(["m3", *SET_NAMES]))
+    s.add_argument("--t-end", type=_number("--t-end", "s"), metavar="S", help="end of the run [s]")
+    s.add_argument("--dt", type=_number("--dt", "s"), metavar="S", default=1e-3, help="output (and RK4) step [s]")
+    s.add_argument("--method", choices=("exact", "rk4", "scipy"), default="exact")
+    s.add_argument("--variant", choices=("paper", "rope-loaded"), default=None,
+                   help="the paper's model (default) or the rope-loaded extension; lift-off is always rope-loaded")
+    s.add_argument("--drive", choices=("speed", "force"), default=None,
+                   help="lift-off only: drum at hoisting speed (default), or the force law (5)")
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.add_argument("--csv", metavar="FILE", help="write the time series to FILE")
+    s.add_argument("--force", action="store_true", help="overwrite an existing --csv file")
+
+    f = sub.add_parser("figures", help="write the standard report figures")
+    f.add_argument("--out", default="exports/figures", metavar="DIR", help="output folder")
+    f.add_argument("--format", default="png,pdf,svg", metavar="LIST", help="comma-separated: png, pdf, svg")
+    f.add_argument("--force", action="store_true", help="overwrite existing files")
+
+    try:
+        from crane.cli import standards as cli_standards
+    except ImportError:  # pragma: no cover - the module ships with the package
+        cli_standards = None
+    if cli_standards is not None:
+        cli_standards.add_parser(sub)
+    return parser
+
+
+def parameters_from_args(args):
+    """The parameter set of ``simulate``: Table 1, the slider options, then ``--set``."""
+    params = CraneParameters.from_table1().varied(
+        T=args.T, t_k=args.t_k, rope_length=args.rope_length, load=args.load, speed=args.speed)
+    overrides = {}
+    m3_field = "m3_braking" if args.case == "braking" else "m3_lifting"
+    for item in args.set:
+        name, sep, text = item.partition("=")
+        name = name.strip()
+        if not sep:
+            raise CraneInputError(f"--set expects NAME=VALUE, got {item!r}")
+        field = m3_field if name == "m3" else SET_NAMES.get(name)
+        if field is None:
+            raise CraneInputError(f"--set: unknown parameter {name!r}; valid: m3, {', '.join(SET_NAMES)}")
+        unit = FIELDS[field][1]
+        try:
+            overrides[field] = float(text)
+        except ValueError:
+            raise CraneInputError(f"--set {name} must be a finite number in SI ({unit}), got {text!r}") from None
+    return params.with_values(**overrides) if overrides else params
+
+
+def summary_json(result):
+    """The ``simulate --json`` object (exactly the documented keys)."""
+    s = result.summary
+    out = {
+        "case": s.case, "method": s.method, "variant": s.variant,
+        "q1_static_m": s.q1_static_m, "q1_max_m": s.q1_max_m, "t_q1_max_s": s.t_q1_max_s,
+        "psi_girder": s.psi_girder, "rope_force_max_N": s.rope_force_max_N,
+        "psi_rope": s.psi_rope, "drum_stop_s": s.drum_stop_s,
+    }
+    if s.case == "liftoff":
+        out["t_liftoff_s"] = getattr(s, "t_liftoff_s", None)
+    out["parameters"] = result.params.as_dict()
+    return out
+
+
+def _print_params(as_json):
+    p = CraneParameters.from_table1()
+    values, derived = p.as_dict(), p.derived()
+    if as_json:
+        print(json.dumps({"parameters": values, "derived": derived}, indent=2))
+        return
+    units = {"Q": "N", "f_st": "m", "q1_static": "m", "rope_EA": "N", "J_d": "kg", "J_k": "kg"}
+    print("Table 1 in SI (Q = m2*g)")
+    for name, value in values.items():
+        print(f"  {name:<12} {value:>14.6g} {FIELDS[name][1]:<7} {FIELDS[name][0]}")
+    print("Derived")
+    for name, value in derived.items():
+        print(f"  {name:<12} {value:>14.6g} {units[name]}")
+
+
+def _print_summary(data):
+    s = data
+    lines = [
+        f"case {s['case']}, method {s['method']}, variant {s['variant']}",
+        f"  static girder deflection q1st   {s['q1_static_m'] * 1e3:10.4f} mm",
+        f"  peak girder deflection q1,max   {s['q1_max_m'] * 1e3:10.4f} mm at t = {s['t_q1_max_s']:.4f} s",
+        f"  girder dynamic factor psi       {s['psi_girder']:10.4f}",
+        f"  peak rope force S_max           {s['rope_force_max_N'] / 1e3:10.4f} kN",
+        f"  rope factor S_max/(m2 g)        {s['psi_rope']:10.4f}",
+    ]
+    if s["case"] == "braking":
+        stop = s["drum_stop_s"]
+        lines.append("  drum stops at                   " + (f"{stop:10.4f} s" if stop is not None else "   not within the run"))
+    if s.get("load_height_min_m") is not None and s["load_height_min_m"] < 0:
+        lines.append(f"  warning: the load goes {-s['load_height_min_m'] * 1e3:.0f} mm below the ground "
+                     f"in this run (lifting height H too small for it)")
+    if s.get("holding_force_max_N") is not None and s["holding_force_max_N"] > s["parameters"]["F_k"]:
+        lines.append(f"  warning: holding the drum needs {s['holding_force_max_N'] / 1e3:.3f} kN, more than "
+                     f"F_k; a real brake would slip again")
+    if "t_liftoff_s" in s:
+        lo = s["t_liftoff_s"]
+        lines.append("  load lifts off at               " + (f"{lo:10.4f} s" if lo is not None else "   not within the run"))
+    print("\n".join(lines))
+
+
+def _simulate(args):
+    from crane.figures.exports import safe_path
+    from crane.numerics.solvers import solve
+
+    if args.case == "liftoff" and args.variant == "paper":
+        raise CraneInputError("--variant paper does not apply to liftoff: lift-off is built on the "
+                              "rope-loaded variant; allowed: rope-loaded or no --variant")
+    if args.case != "liftoff" and args.drive is not None:
+        raise CraneInputError(f"--drive applies only to liftoff, not to {args.case}")
+    params = parameters_from_args(args)
+    options = {"liftoff": {"drive": args.drive or "speed"}} if args.case == "liftoff" else {}
+    variant = "rope-loaded" if args.case == "liftoff" else (args.variant or "paper")
+    csv_path = safe_path(args.csv, overwrite=args.force, option="--csv") if args.csv else None
+    result = solve(params, args.case, variant=variant, method=args.method,
+                   t_end=args.t_end, dt=args.dt, **options)
+    data = summary_json(result)
+    text = {**data, "load_height_min_m": result.summary.load_height_min_m,
+            "holding_force_max_N": result.summary.holding_force_max_N}
+    if csv_path is not None:
+        result.frame.to_csv(csv_path)
+    if args.json:
+        print(json.dumps(data, indent=2))
+    else:
+        _print_summary(text)
+        if csv_path is not None:
+            print(f"time series written to {csv_path}")
+    return 0
+
+
+def main(argv=None):
+    """Run the command line; returns the exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "params":
+            _print_params(args.json)
+            return 0
+        if args.command == "simulate":
+            return _simulate(args)
+        if args.command == "figures":
+            from crane.figures.report import write_report_figures
+
+            formats = [f.strip() for f in args.format.split(",") if f.strip()]
+            for path in write_report_figures(Path(args.out), formats, overwrite=args.force):
+                print(path)
+            return 0
+        if args.command == "standards":
+            from crane.cli import standards as cli_standards
+
+            return cli_standards.run(args)
+    except CraneInputError as exc:
+        print(f"python -m crane: error: {exc}", file=sys.stderr)
+        return 2
+    parser.error(f"unknown command {args.command!r}")  # pragma: no cover

@@ -1,0 +1,601 @@
+"""Explorers of the structure: mass reduction, eq. (1), and stiffness, eqs. (2)-(3).
+
+Used by ``notebooks/01_mass_reduction.ipynb`` and ``notebooks/02_stiffness.ipynb``.
+The notebooks explain and ask; the logic lives here:
+
+- :func:`shape_functions`, :func:`draw_shape_factors`: where a factor near
+  eq. (1)'s 0.493 comes from (equivalent kinetic energy of a deflection shape).
+- :class:`MassReductionExplorer`: sliders for the girder mass m_nk and the
+  trolley mass m_kol; the girder frequency f = √(c1/m1)/2π and the girder's
+  response to the start of lifting (paper's model, eq. 23).
+- :func:`structure_parameters`, :func:`mode_frequencies`,
+  :func:`frequencies_vs_rope_length`, :class:`StiffnessExplorer`: sliders
+  for span L, second moment of area I, rope diameter d and rope length l;
+  static deflections and the natural frequencies and mode shapes.
+
+Assumptions the paper does not give (stated where they are used): the
+girder's Young's modulus E = 210 GPa (structural steel) and a span of 5 m;
+the second moment of area then follows from Table 1's c1 through eq. (2).
+The rope's E_u·κ (κ the metallic fill factor) follows from Table 1's c_ue,
+l = 1.5 m and the paper's d = 4 mm through eq. (3).
+"""
+import numpy as np
+
+from crane.physics import formulas
+from crane.analysis.modes import natural_frequencies
+from crane.physics.model import CraneModel
+from crane.params.parameters import CraneParameters
+from crane.figures.plotting import freeze_layout, screen_figure
+from crane.params.units import KN, MM
+from crane.notebook.widgets import LiveFigure, SliderSpec, make_slider, readout_table
+
+#: Young's modulus of the girder's steel [Pa] (assumed; the paper gives EI only as a symbol).
+E_STEEL = 210e9
+#: Span of the crane [m] (assumed; not in the paper). With E_STEEL it fixes I from c1.
+SPAN_ASSUMED = 5.0
+#: Rope diameter [m], given in the paper's Section 2.
+ROPE_DIAMETER = 4e-3
+
+#: Choices of the reduction factor of eq. (1) offered by the mass explorer.
+FACTORS = {
+    "0.493 (eq. 1, paper)": 0.493,
+    "48/π⁴ = 0.4928 (exact first frequency)": 48.0 / np.pi**4,
+    "17/35 = 0.486 (static shape)": 17.0 / 35.0,
+    "1/2 (half sine, first mode)": 0.5,
+}
+
+#: How the girder damping follows a change of m1.
+DAMPING_RULES = {
+    "b1 kept (Table 1)": "b1",
+    "δ kept: b1 from eq. (4)": "delta",
+}
+
+
+# -- eq. (1): the reduction factor --------------------------------------------------
+def shape_functions(n=401):
+    """Two deflection shapes of a simply supported beam, 1 at midspan.
+
+    Parameters
+    ----------
+    n : int
+        Number of points along the span.
+
+    Returns
+    -------
+    xi : ndarray
+        Position along the span x/L [-].
+    static : ndarray
+        Static deflection under a midspan point load, φ = 3ξ − 4ξ³ for
+        ξ <= 1/2 (mirrored) [-].
+    sine : ndarray
+        First mode of vibration, φ = sin(πξ) [-].
+    """
+    xi = np.linspace(0.0, 1.0, n)
+    half = np.minimum(xi, 1.0 - xi)
+    return xi, 3.0 * half - 4.0 * half**3, np.sin(np.pi * xi)
+
+
+def frequency_matching_factor():
+    """The factor κ = 48/π⁴ [-] that makes m1 = κ m_nk on c1 = 48EI/L³ ring at the beam's frequency.
+
+    A uniform simply supported beam of mass m and bending stiffness EI has
+    the first natural frequency ω² = π⁴ EI/(m L³). A single mass on the
+    midspan stiffness of eq. (2) has ω² = 48 EI/(L³ m1); equal frequencies
+    need m1 = (48/π⁴) m = 0.4928 m, eq. (1)'s 0.493 to three digits. (The
+    paper does not say how it found 0.493.)
+
+    Examples
+    --------
+    >>> round(frequency_matching_factor(), 4)
+    0.4928
+    """
+    return 48.0 / np.pi**4
+
+
+def draw_shape_factors(ax_shape, ax_square):
+    """Draw both shapes and their squares with κ = ∫φ² dξ; returns the artists.
+
+    The area under φ² is the share of the beam's mass that, moving with the
+    midspan deflection q, carries the same kinetic energy:
+    E_k = ½ (κ m_nk) q̇² (see :func:`crane.physics.formulas.mass_reduction_factor`).
+
+    Parameters
+    ----------
+    ax_shape, ax_square : matplotlib Axes
+        For φ(x/L) and for φ²(x/L).
+    """
+    xi, static, sine = shape_functions()
+    made = []
+    kappas = {"static": formulas.mass_reduction_factor("static"),
+              "sine": formulas.mass_reduction_factor("sine")}
+    styles = {"static": dict(color="#2c5d9e", label="static shape under a midspan load"),
+              "sine": dict(color="#c0392b", ls="--", label=r"half sine $\sin(\pi x/L)$")}
+    for key, phi in (("static", static), ("sine", sine)):
+        made += ax_shape.plot(xi, phi, lw=2.0, **styles[key])
+        label = f"{styles[key]['label']}: $\\kappa$ = {kappas[key]:.4f}"
+        made += ax_square.plot(xi, phi**2, lw=2.0, **{**styles[key], "label": label})
+        made.append(ax_square.fill_between(xi, phi**2, color=styles[key]["color"], alpha=0.12))
+    made.append(ax_shape.annotate("trolley at midspan:\nfactor 1", xy=(0.5, 1.0), xytext=(0.6, 0.55),
+                                  arrowprops=dict(arrowstyle="->", color="0.3"), fontsize=9))
+    for ax in (ax_shape, ax_square):
+        ax.set_xlabel("Position along the span $x/L$ [-]")
+        ax.set_xlim(0.0, 1.0)
+        ax.set_ylim(0.0, 1.55)
+        ax.grid(alpha=0.3)
+    ax_shape.set_ylabel(r"Deflection shape $\varphi = w/q$ [-]")
+    ax_square.set_ylabel(r"$\varphi^2$ [-] (area $=\kappa$)")
+    ax_shape.legend(loc="upper center", fontsize=8.5)
+    ax_square.legend(loc="upper center", fontsize=8.5, title_fontsize=8.5,
+                     title=f"eq. (1): 0.493; exact frequency: 48/$\\pi^4$ = {frequency_matching_factor():.4f}")
+    return made
+
+
+def girder_frequency(c1, m1):
+    """Natural frequency of the girder alone, f = √(c1/m1)/2π [Hz].
+
+    Parameters
+    ----------
+    c1 : float or array
+        Girder stiffness [N/m], eq. (2).
+    m1 : float or array
+        Reduced mass [kg], eq. (1).
+
+    Notes
+    -----
+    In the paper's model this is also the girder mode of the whole system:
+    with q1 = q3 and q2 = 0 only m1 moves (see :func:`paper_model_frequencies`).
+
+    Examples
+    --------
+    >>> round(float(girder_frequency(1.89e6, 75.0)), 3)
+    25.265
+    """
+    return np.sqrt(np.asarray(c1, dtype=float) / np.asarray(m1, dtype=float)) / (2.0 * np.pi)
+
+
+def paper_model_frequencies(params, case="lifting"):
+    """Natural frequencies of the paper's model in closed form [Hz].
+
+    The eigenproblem of eqs. (23)/(27) splits: the girder mode (q1 = ±q3,
+    q2 = 0) moves m1 alone, f = √(c1/m1)/2π; the rope mode (q1 = 0) is the
+    load against the mechanism on the rope, f = √(c_ue (m2 + m3)/(m2 m3))/2π;
+    the drum's rigid-body mode has f = 0.
+
+    Parameters
+    ----------
+    params : CraneParameters
+    case : {"lifting", "braking"}
+        Chooses m3.
+
+    Returns
+    -------
+    dict
+        ``{"rigid": 0.0, "rope": f_rope, "girder": f_girder}`` [Hz].
+
+    Examples
+    --------
+    >>> p = CraneParameters.from_table1()
+    >>> {k: round(v, 2) for k, v in paper_model_frequencies(p).items()}
+    {'rigid': 0.0, 'rope': 8.19, 'girder': 25.27}
+    """
+    m2, m3 = params.m2, params.m3(case)
+    rope = np.sqrt(params.c_ue * (m2 + m3) / (m2 * m3)) / (2.0 * np.pi)
+    return {"rigid": 0.0, "rope": float(rope), "girder": float(girder_frequency(params.c1, params.m1))}
+
+
+class MassReductionExplorer(LiveFigure):
+    """Girder mass and trolley mass, eq. (1), and what they do to the girder.
+
+    Sliders: ``m_nk`` girder and cabin mass [kg], ``m_kol`` trolley mass
+    [kg], ``factor`` (eq. 1's 0.493, 48/π⁴, 17/35 or 1/2; see
+    :data:`FACTORS`) and ``damping`` (keep
+    Table 1's b1, or keep eq. (4)'s logarithmic decrement δ so that b1
+    follows m1). The default reproduces Table 1's m1 = 75 kg with
+    m_kol = 0 (m_nk = 75 kg / 0.493, rounded to 0.01 kg).
+
+    Left: girder frequency f = √(c1/m1)/2π [Hz] against m1 [kg]; the marker
+    is the current m1. Right: the girder deflection q1(t) [mm] at the start
+    of lifting (paper's model, eq. 23), Table 1's curve in grey and the
+    quasi-static F_p(t)/c1 dotted: by the girder identity
+    m1 q̈1 + b1 q̇1 + c1 q1 = F_p, m1 enters only this curve's dynamics.
+
+    Attributes
+    ----------
+    result : Result
+        The current run (lifting, 0.5 s).
+    values : dict
+        The numbers shown in the readout (SI).
+    """
+
+    case = "lifting"
+    T_END = 0.5     # [s] the girder's overshoot is over by then for any slider value
+    DT = 5e-4       # [s]
+
+    def __init__(self, params=None, m_nk=None, m_kol=0.0):
+        import ipywidgets as W
+        import matplotlib.pyplot as plt
+
+        self.base = params or CraneParameters.from_table1()
+        p = self.base
+        self.delta = float(formulas.log_decrement(p.b1, p.m1, p.c1))   # eq. (4)'s δ of Table 1
+        m_nk = round(p.m1 / 0.493, 2) if m_nk is None else m_nk
+        sliders = {
+            "m_nk": make_slider("m_nk", m_nk, spec=SliderSpec("girder + cabin m_nk", "kg", 10.0, 2000.0, 0.01,
+                                                              fmt=".1f")),
+            "m_kol": make_slider("m_kol", m_kol, spec=SliderSpec("trolley m_kol", "kg", 0.0, 1000.0, 1.0,
+                                                                 fmt=".0f")),
+            "factor": W.Dropdown(options=list(FACTORS.items()), value=0.493, description="factor in eq. (1)",
+                                 style={"description_width": "14em"}, layout=W.Layout(width="32em")),
+            "damping": W.ToggleButtons(options=list(DAMPING_RULES.items()), value="b1",
+                                       description="when m1 changes", style={"description_width": "14em",
+                                                                             "button_width": "14em"}),
+        }
+        with plt.ioff():
+            fig, (self.ax_f, self.ax_q) = plt.subplots(1, 2, figsize=(8.8, 3.8), layout="constrained",
+                                                       gridspec_kw={"width_ratios": (1.0, 1.35)})
+        screen_figure(fig)
+        m1_axis = np.geomspace(3.0, 3000.0, 200)
+        self.ax_f.loglog(m1_axis, girder_frequency(p.c1, m1_axis), color="0.45", lw=1.5,
+                         label=r"$f_1 = \sqrt{c_1/m_1}\,/\,2\pi$, $c_1$ of Table 1")
+        self.ax_f.plot([p.m1], [girder_frequency(p.c1, p.m1)], "o", mfc="white", mec="0.3", ms=8,
+                       label=f"Table 1: $m_1$ = {p.m1:g} kg")
+        (self.marker,) = self.ax_f.plot([], [], "o", color="#c0392b", ms=8, label="current $m_1$")
+        self.ax_f.set_xlabel("Reduced mass $m_1$ [kg]")
+        self.ax_f.set_ylabel("Girder frequency $f_1$ [Hz]")
+        self.ax_f.grid(alpha=0.3, which="both")
+        self.ax_f.legend(fontsize=8.5, loc="lower left")
+
+        reference = self._solve(p)
+        t = reference.t
+        self.ax_q.plot(t, reference.x[0] * MM, color="0.6", lw=1.5, label=f"Table 1 ($m_1$ = {p.m1:g} kg)")
+        quasi = formulas.drive_force(t, p.Q, p.F_din, p.T) / p.c1
+        self.ax_q.plot(t, quasi * MM, color="0.3", lw=1.0, ls=":", label=r"quasi-static $F_p(t)/c_1$")
+        self.ax_q.axhline(p.q1_static * MM, color="0.5", ls="--", lw=1.0, label="static $q_{1st}$")
+        (self.line,) = self.ax_q.plot([], [], color="#2c5d9e", lw=2.0, label="current $m_1$")
+        self.ax_q.set_xlim(0.0, self.T_END)
+        self.ax_q.set_xlabel("Time $t$ [s]")
+        self.ax_q.set_ylabel("Girder deflection $q_1$ [mm]")
+        self.ax_q.grid(alpha=0.3)
+        self.ax_q.legend(fontsize=8.5, loc="lower right")
+        super().__init__(sliders, fig)
+        self.update()
+        freeze_layout(fig)
+
+    def _solve(self, params):
+        from crane.numerics.solvers import solve
+
+        return solve(params, "lifting", t_end=self.T_END, dt=self.DT)
+
+    def parameters(self):
+        """The parameter set of the current slider values (SI)."""
+        s = self.sliders
+        m1 = float(formulas.reduced_girder_mass(s["m_nk"].value, s["m_kol"].value, s["factor"].value))
+        b1 = self.base.b1 if s["damping"].value == "b1" else float(formulas.girder_damping(m1, self.base.c1,
+                                                                                            self.delta))
+        return self.base.with_values(m1=m1, b1=b1)
+
+    def update(self):
+        p = self.parameters()
+        self.result = self._solve(p)
+        summary = self.result.summary
+        f1 = float(girder_frequency(p.c1, p.m1))
+        zeta = float(formulas.damping_ratio(p.b1, p.m1, p.c1))
+        self.marker.set_data([p.m1], [f1])
+        self.line.set_data(self.result.t, self.result.x[0] * MM)
+        lines = [np.asarray(line.get_ydata()) for line in self.ax_q.get_lines() if len(line.get_ydata())]
+        lo, hi = min(y.min() for y in lines), max(y.max() for y in lines)
+        self.ax_q.set_ylim(lo - 0.05 * (hi - lo), hi + 0.08 * (hi - lo))
+        self.ax_q.set_title(f"Start of lifting, paper's model (eq. 23)\n$m_1$ = {p.m1:.1f} kg, "
+                            f"$f_1$ = {f1:.2f} Hz, $\\psi$ = {summary.psi_girder:.3f}", fontsize=10)
+        self.values = dict(m1=p.m1, f1=f1, zeta=zeta, b1=p.b1, psi=summary.psi_girder,
+                           q1_max=summary.q1_max_m, t_max=summary.t_q1_max_s)
+        self.readout.value = readout_table([
+            ("reduced mass m<sub>1</sub> = factor·m<sub>nk</sub> + m<sub>kol</sub>, eq. (1)", f"{p.m1:.1f} kg"),
+            ("girder frequency f<sub>1</sub> = √(c<sub>1</sub>/m<sub>1</sub>)/2π", f"{f1:.2f} Hz"),
+            ("damping b<sub>1</sub> / ratio ζ = b<sub>1</sub>/(2√(c<sub>1</sub>m<sub>1</sub>))",
+             f"{p.b1 * 1e-5:.4f} kNs/cm / {zeta:.3f}"),
+            ("peak deflection q<sub>1,max</sub> at t", f"{summary.q1_max_m * MM:.3f} mm at {summary.t_q1_max_s:.4f} s"),
+            ("girder dynamic factor ψ = q<sub>1,max</sub>/q<sub>1st</sub>", f"{summary.psi_girder:.3f}"),
+        ])
+
+    def slider_values(self):
+        s = self.sliders
+        return {"m_nk": (s["m_nk"].value, "kg"), "m_kol": (s["m_kol"].value, "kg"), "factor": (s["factor"].value, "")}
+
+    def describe(self):
+        case, values, params, frame = super().describe()
+        rule = "b1-kept" if self.sliders["damping"].value == "b1" else "delta-kept"
+        return f"{case}-{rule}", values, params, frame
+
+
+# -- eqs. (2) and (3): the stiffnesses -------------------------------------------
+def inferred_second_moment(c1, E=E_STEEL, L=SPAN_ASSUMED):
+    """Second moment of area [m^4] that gives the stiffness c1 [N/m], eq. (2) inverted.
+
+    I = c1 L³ / (48 E), with Young's modulus E [Pa] and span L [m].
+
+    Examples
+    --------
+    >>> round(inferred_second_moment(1.89e6) * 1e8, 2)   # [cm^4] with E = 210 GPa, L = 5 m
+    2343.75
+    """
+    return float(c1) * float(L) ** 3 / (48.0 * float(E))
+
+
+def rope_modulus_table1(params=None, d=ROPE_DIAMETER):
+    """E_u·κ [Pa] implied by Table 1's c_ue and l and the paper's d = 4 mm, eq. (3).
+
+    Examples
+    --------
+    >>> round(rope_modulus_table1() / 1e9, 1)
+    74.6
+    """
+    p = params or CraneParameters.from_table1()
+    return float(formulas.rope_modulus_from_stiffness(p.c_ue, d, p.l))
+
+
+def structure_parameters(base, L, I, d, l, E=E_STEEL, E_u_kappa=None):
+    """A parameter set with c1 from eq. (2) and c_ue from eq. (3).
+
+    Parameters
+    ----------
+    base : CraneParameters
+        Supplies everything else (masses, b1, forces, H).
+    L : float
+        Span [m].
+    I : float
+        Second moment of area of the girder [m^4].
+    d : float
+        Rope diameter [m].
+    l : float
+        Rope length [m] (<= H).
+    E : float
+        Young's modulus of the girder [Pa].
+    E_u_kappa : float, optional
+        Rope modulus times fill factor [Pa]; default from Table 1
+        (:func:`rope_modulus_table1`).
+
+    Returns
+    -------
+    CraneParameters
+        c1 = 48EI/L³, c_ue = E_u κ π d²/(4 l), l = l; b2 scaled with c_ue
+        (same rope loss factor, as in ``CraneParameters.varied``). m1 is
+        kept: the sliders change stiffness only.
+
+    Examples
+    --------
+    >>> p = CraneParameters.from_table1()
+    >>> q = structure_parameters(p, 5.0, inferred_second_moment(p.c1), 4e-3, 1.5)
+    >>> round(q.c1 / p.c1, 12), round(q.c_ue / p.c_ue, 12)
+    (1.0, 1.0)
+    """
+    E_u_kappa = rope_modulus_table1(base) if E_u_kappa is None else E_u_kappa
+    c1 = float(formulas.girder_stiffness(E, I, L))
+    c_ue = float(formulas.rope_stiffness_from_diameter(d, E_u_kappa, l))
+    return base.with_values(c1=c1, c_ue=c_ue, b2=base.b2 * c_ue / base.c_ue, l=float(l))
+
+
+MODE_NAMES = ("rigid", "rope", "girder")
+
+
+def mode_frequencies(params, case="lifting", variant="paper"):
+    """Natural frequencies and mode shapes, named by what moves.
+
+    Uses :func:`crane.analysis.modes.natural_frequencies`. The mode with ω = 0 is
+    the drum's rigid-body mode; of the other two, the "girder" mode is the
+    one whose kinetic energy lies most in m1 (the mass velocities are
+    v = A_kin φ), the other is the "rope" mode (load against mechanism).
+
+    Parameters
+    ----------
+    params : CraneParameters
+    case : {"lifting", "braking"}
+    variant : {"paper", "rope-loaded"}
+
+    Returns
+    -------
+    dict
+        name -> ``(frequency [Hz], shape)`` with the shape over (q1, q2, q3)
+        scaled so that its largest entry is +1.
+
+    Examples
+    --------
+    >>> p = CraneParameters.from_table1()
+    >>> {k: round(f, 2) for k, (f, _) in mode_frequencies(p).items()}
+    {'rigid': 0.0, 'rope': 8.19, 'girder': 25.27}
+    """
+    model = CraneModel(params, case, variant)
+    modes = natural_frequencies(model)
+    freqs, shapes = modes.frequencies_hz, modes.shapes
+    rigid = int(np.argmin(freqs))
+    others = [k for k in range(3) if k != rigid]
+    v = model.kinematics @ shapes
+    energy = model.masses[:, None] * v**2
+    share_m1 = energy[0] / energy.sum(axis=0)
+    girder = max(others, key=lambda k: share_m1[k])
+    rope = [k for k in others if k != girder][0]
+    out = {}
+    for name, k in zip(MODE_NAMES, (rigid, rope, girder)):
+        phi = shapes[:, k]
+        out[name] = (float(freqs[k]), phi / phi[np.argmax(np.abs(phi))])
+    return out
+
+
+def frequencies_vs_rope_length(params, lengths, case="lifting", variant="paper", E_u_A_u=None):
+    """Natural frequencies [Hz] of the three modes over rope lengths [m].
+
+    The rope keeps its axial stiffness E_u·A_u (default c_ue·l of
+    ``params``), so c_ue = E_u A_u / l, eq. (3); everything else is kept.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``rope_length_m``; columns ``rigid_Hz``, ``rope_Hz``,
+        ``girder_Hz``.
+    """
+    import pandas as pd
+
+    EA = params.c_ue * params.l if E_u_A_u is None else E_u_A_u
+    rows = []
+    for l in np.asarray(lengths, dtype=float):
+        # only the stiffness matters here; l itself is not checked against H
+        modes = mode_frequencies(params.with_values(c_ue=EA / l), case, variant)
+        rows.append([modes[name][0] for name in MODE_NAMES])
+    return pd.DataFrame(rows, columns=[f"{n}_Hz" for n in MODE_NAMES],
+                        index=pd.Index(np.asarray(lengths, dtype=float), name="rope_length_m"))
+
+
+#: Colours of the coordinates q1, q2, q3 (girder, load, mechanism) in the mode pictures.
+COORD_COLORS = ("#2c5d9e", "#d08a2e", "#4e9a4e")
+MODE_COLORS = {"rigid": "0.45", "rope": "#d08a2e", "girder": "#2c5d9e"}
+MODE_TITLES = {"rigid": "drum rigid-body mode", "rope": "rope mode (load vs. $m_3$)", "girder": "girder mode"}
+
+
+class StiffnessExplorer(LiveFigure):
+    """Girder and rope stiffness, eqs. (2)-(3), static deflections and the modes.
+
+    Sliders (screen units): ``L`` span [m], ``I`` second moment of area
+    [cm^4], ``d`` rope diameter [mm], ``rope_length`` l [m], and ``extension``
+    (also draw the frequencies of the rope-loaded extension, dashed; not the
+    paper's model). The defaults reproduce Table 1's c1 and c_ue with the
+    assumed E = 210 GPa and L = 5 m (I inferred, 2343.75 cm^4) and the rope's
+    E_u·κ = 74.6 GPa implied by Table 1. m1, m2 and m3 (lifting) are Table 1's.
+
+    Left: natural frequencies [Hz] against rope length [m], the current l
+    marked. Right: the three mode shapes over (q1, q2, q3), largest entry 1.
+
+    Attributes
+    ----------
+    params : CraneParameters
+        The current set.
+    modes : dict
+        :func:`mode_frequencies` of the current set (paper's model).
+    table : pandas.DataFrame
+        The plotted frequencies against rope length (paper's model).
+    values : dict
+        The numbers shown in the readout (SI).
+    """
+
+    case = "lifting"
+    LENGTHS = np.linspace(0.25, 2.0, 71)   # [m], the rope-length slider's range
+
+    def __init__(self, params=None, E=E_STEEL, span=SPAN_ASSUMED):
+        import ipywidgets as W
+        import matplotlib.pyplot as plt
+
+        from crane.notebook.widgets import SLIDERS
+
+        self.base = params or CraneParameters.from_table1()
+        p = self.base
+        self.E = E
+        self.E_u_kappa = rope_modulus_table1(p)
+        self.I_ref = inferred_second_moment(p.c1, E, span)
+        sliders = {
+            "L": make_slider("L", span, spec=SliderSpec("span L", "m", 2.5, 20.0, 0.25)),
+            "I": make_slider("I", self.I_ref * 1e8, spec=SliderSpec("area moment I", "cm^4", 250.0,
+                                                                     10000.0, 0.25, to_si=1e-8, fmt=".0f")),
+            "d": make_slider("d", ROPE_DIAMETER * 1e3, spec=SliderSpec("rope diameter d", "mm", 2.0, 10.0, 0.25,
+                                                                       to_si=1e-3)),
+            "rope_length": make_slider("rope_length", p.l, spec=SLIDERS["rope_length"]),
+            "extension": W.Checkbox(value=False, description="compare: rope-loaded extension (dashed)",
+                                    indent=False),
+        }
+        with plt.ioff():
+            fig = plt.figure(figsize=(8.8, 3.9), layout="constrained")
+        screen_figure(fig)
+        grid = fig.add_gridspec(1, 4, width_ratios=(2.1, 1.0, 1.0, 1.0))
+        self.ax_f = fig.add_subplot(grid[0, 0])
+        self.ax_modes = [fig.add_subplot(grid[0, k + 1]) for k in range(3)]
+        self.lines, self.markers, self.ext_lines = {}, {}, {}
+        for name in ("girder", "rope", "rigid"):
+            (self.lines[name],) = self.ax_f.plot([], [], color=MODE_COLORS[name], lw=2.0,
+                                                 label=MODE_TITLES[name].replace(" (load vs. $m_3$)", ""))
+            (self.markers[name],) = self.ax_f.plot([], [], "o", color=MODE_COLORS[name], ms=7)
+            (self.ext_lines[name],) = self.ax_f.plot([], [], color=MODE_COLORS[name], lw=1.3, ls="--",
+                                                     visible=False)
+        from matplotlib.lines import Line2D
+
+        self.cursor = self.ax_f.axvline(p.l, color="0.3", lw=1.0, ls=":")
+        self.ax_f.set_xlim(self.LENGTHS[0], self.LENGTHS[-1])
+        self.ax_f.set_xlabel("Rope length $l$ [m]")
+        self.ax_f.set_ylabel("Natural frequency $f$ [Hz]")
+        self.ax_f.grid(alpha=0.3)
+        handles = [self.lines[n] for n in ("girder", "rope", "rigid")]
+        handles.append(Line2D([], [], color="0.3", lw=1.3, ls="--", label="rope-loaded extension"))
+        self.ax_f.legend(handles=handles, fontsize=8.5, loc="center right")
+        self.bars = {}
+        for ax, name in zip(self.ax_modes, MODE_NAMES):
+            self.bars[name] = ax.bar([0, 1, 2], [0.0, 0.0, 0.0], color=COORD_COLORS, width=0.6)
+            ax.axhline(0.0, color="0.3", lw=0.8)
+            ax.set_xticks([0, 1, 2], ["$q_1$", "$q_2$", "$q_3$"])
+            ax.set_ylim(-1.15, 1.15)
+            ax.set_xlabel("Coordinate")
+            ax.grid(alpha=0.3, axis="y")
+        self.ax_modes[0].set_ylabel("Mode shape (largest = 1) [-]")
+        for ax in self.ax_modes[1:]:
+            ax.tick_params(labelleft=False)
+        super().__init__(sliders, fig)
+        self.update()
+        # lay out with the widest tick labels the sliders can produce (f up to ~200 Hz)
+        self.ax_f.set_ylim(-5.0, 150.0)
+        freeze_layout(fig)
+        self.update()
+
+    def parameters(self):
+        """The parameter set of the current slider values (SI)."""
+        s = self.sliders
+        return structure_parameters(self.base, s["L"].value, s["I"].value * 1e-8, s["d"].value * 1e-3,
+                                    s["rope_length"].value, E=self.E, E_u_kappa=self.E_u_kappa)
+
+    def update(self):
+        p = self.params = self.parameters()
+        l = p.l
+        self.modes = mode_frequencies(p)
+        self.table = frequencies_vs_rope_length(p, self.LENGTHS)
+        show_ext = bool(self.sliders["extension"].value)
+        ext = frequencies_vs_rope_length(p, self.LENGTHS, variant="rope-loaded") if show_ext else None
+        for name in MODE_NAMES:
+            self.lines[name].set_data(self.LENGTHS, self.table[f"{name}_Hz"].to_numpy())
+            self.markers[name].set_data([l], [self.modes[name][0]])
+            self.ext_lines[name].set_visible(show_ext)
+            if show_ext:
+                self.ext_lines[name].set_data(self.LENGTHS, ext[f"{name}_Hz"].to_numpy())
+        self.cursor.set_xdata([l, l])
+        s = self.sliders
+        self.ax_f.set_title(f"Lifting: $L$ = {s['L'].value:g} m, $I$ = {s['I'].value:.0f} cm$^4$, "
+                            f"$d$ = {s['d'].value:g} mm, $l$ = {l:g} m", fontsize=9.5)
+        top = max(float(self.table.to_numpy().max()), float(ext.to_numpy().max()) if show_ext else 0.0)
+        self.ax_f.set_ylim(-0.03 * top, 1.12 * top)
+        for ax, name in zip(self.ax_modes, MODE_NAMES):
+            f, phi = self.modes[name]
+            for bar, value in zip(self.bars[name], phi):
+                bar.set_height(value)
+            ax.set_title(f"{MODE_TITLES[name]}\n$f$ = {f:.2f} Hz", fontsize=9.5)
+        ext_modes = mode_frequencies(p, variant="rope-loaded") if show_ext else None
+        self.values = dict(c1=p.c1, c_ue=p.c_ue, q1_static=p.q1_static, f_st=p.f_st,
+                           **{f"f_{n}": self.modes[n][0] for n in MODE_NAMES})
+        rows = [
+            ("girder stiffness c<sub>1</sub> = 48EI/L³, eq. (2)", f"{p.c1 * 1e-5:.3f} kN/cm ({p.c1:.4g} N/m)"),
+            ("rope stiffness c<sub>ue</sub> = E<sub>u</sub>κ·πd²/4/l, eq. (3)",
+             f"{p.c_ue * 1e-5:.3f} kN/cm ({p.c_ue:.4g} N/m)"),
+            ("static girder deflection q<sub>1st</sub> = m<sub>2</sub>g/c<sub>1</sub>", f"{p.q1_static * MM:.3f} mm"),
+            ("static rope stretch f<sub>st</sub> = m<sub>2</sub>g/c<sub>ue</sub>", f"{p.f_st * MM:.3f} mm"),
+            ("natural frequencies: rigid / rope / girder",
+             " / ".join(f"{self.modes[n][0]:.2f}" for n in MODE_NAMES) + " Hz"),
+        ]
+        if show_ext:
+            rows.append(("rope-loaded extension (not the paper): rigid / rope / girder",
+                         " / ".join(f"{ext_modes[n][0]:.2f}" for n in MODE_NAMES) + " Hz"))
+        self.readout.value = readout_table(rows)
+
+    def slider_values(self):
+        s = self.sliders
+        return {"L": (s["L"].value, "m"), "I": (s["I"].value, "cm4"), "d": (s["d"].value, "mm"),
+                "l": (s["rope_length"].value, "m")}
+
+    def describe(self):
+        """Export: the frequencies against rope length, with E, I, d and E_u·κ in the parameters."""
+        s = self.sliders
+        params = {**self.params.as_dict(), "E_Pa": self.E, "I_m4": s["I"].value * 1e-8,
+                  "L_m": s["L"].value, "d_m": s["d"].value * 1e-3, "E_u_kappa_Pa": self.E_u_kappa}
+        return "modes", self.slider_values(), params, self.table

@@ -1,0 +1,323 @@
+"""Results of a simulation: the time series as a DataFrame and a summary.
+
+Columns (SI, unit in the name): ``q1_m``, ``q2_m``, ``q3_m``, ``q1_dot_m_s``,
+``q2_dot_m_s``, ``q3_dot_m_s``, ``rope_force_N`` (S = c_ue (q2 + f_st) + b2 q̇2),
+``girder_force_N`` (c1 q1, the force the girder spring carries),
+``hoist_force_N`` (drive force F_p, or brake force F_k, or the brake's holding
+force once the drum has stopped) and ``load_height_m``. Index: time ``t_s``.
+"""
+from dataclasses import dataclass, asdict
+from functools import cached_property
+import math
+
+import numpy as np
+from scipy.integrate import cumulative_simpson
+
+from crane.params.units import KN, MM
+
+COLUMNS = ("q1_m", "q2_m", "q3_m", "q1_dot_m_s", "q2_dot_m_s", "q3_dot_m_s")
+
+
+def hermite_peak(t, y, ydot):
+    """Largest value of a sampled curve, refined between samples.
+
+    Uses the cubic Hermite interpolant through the samples and their slopes
+    (fourth-order accurate), on the two intervals beside the largest sample.
+
+    Parameters
+    ----------
+    t : ndarray
+        Times [s].
+    y, ydot : ndarray
+        Values and their time derivatives.
+
+    Returns
+    -------
+    (t_peak, y_peak) : tuple of float
+    """
+    k = int(np.argmax(y))
+    best_t, best_y = float(t[k]), float(y[k])
+    for i in (k - 1, k):
+        if i < 0 or i + 1 >= len(t):
+            continue
+        h = t[i + 1] - t[i]
+        if h <= 0:
+            continue
+        s = np.linspace(0.0, 1.0, 65)
+        h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
+        h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+        curve = h00 * y[i] + h10 * h * ydot[i] + h01 * y[i + 1] + h11 * h * ydot[i + 1]
+        j = int(np.argmax(curve))
+        if curve[j] > best_y:
+            best_t, best_y = float(t[i] + s[j] * h), float(curve[j])
+    return best_t, best_y
+
+
+#: How a :class:`Summary` shows each field: quantity, screen unit, factor SI -> screen unit, format.
+SUMMARY_DISPLAY = {
+    "case": ("case", "", None, ""),
+    "method": ("solver", "", None, ""),
+    "variant": ("model variant", "", None, ""),
+    "q1_static_m": ("static girder deflection q1st = m2 g/c1", "mm", MM, ".4f"),
+    "q1_max_m": ("peak girder deflection q1,max", "mm", MM, ".4f"),
+    "t_q1_max_s": ("time of the peak", "s", 1.0, ".4f"),
+    "psi_girder": ("girder dynamic factor ψ = q1,max/q1st", "-", 1.0, ".4f"),
+    "rope_force_max_N": ("peak rope force S_max", "kN", KN, ".4f"),
+    "psi_rope": ("rope factor S_max/(m2 g)", "-", 1.0, ".4f"),
+    "drum_stop_s": ("drum stops (braking)", "s", 1.0, ".3f"),
+    "t_liftoff_s": ("load lifts off the ground (lift-off)", "s", 1.0, ".4f"),
+    "load_height_min_m": ("lowest load height above the ground y2", "mm", MM, ".1f"),
+    "holding_force_max_N": ("largest holding force of the stopped brake", "kN", KN, ".4f"),
+}
+
+
+@dataclass(frozen=True)
+class Summary:
+    """What a lecturer reads off a run (SI).
+
+    q1_static_m : static girder deflection q1st = m2 g / c1 [m]
+    q1_max_m, t_q1_max_s : peak girder deflection [m] and its time [s]
+    psi_girder : girder dynamic factor ψ = q1,max / q1st [-]
+    rope_force_max_N : peak rope force [N]
+    psi_rope : rope factor S_max / (m2 g) [-]
+    drum_stop_s : time the drum stops [s] (braking; None if not within the run)
+    t_liftoff_s : time the load lifts off the ground [s] (liftoff; None if not within the run)
+    load_height_min_m : lowest height of the load above the ground y2 [m]
+        (below 0: the run has the load go through the floor; H or l too small)
+    holding_force_max_N : largest force the brake must hold once the drum has
+        stopped [N] (None if it never stopped); above F_k the brake would slip
+    """
+
+    case: str
+    method: str
+    variant: str
+    q1_static_m: float
+    q1_max_m: float
+    t_q1_max_s: float
+    psi_girder: float
+    rope_force_max_N: float
+    psi_rope: float
+    drum_stop_s: float | None
+    t_liftoff_s: float | None = None
+    load_height_min_m: float | None = None
+    holding_force_max_N: float | None = None
+
+    def as_dict(self):
+        return asdict(self)
+
+    # -- display: a table in a notebook, aligned text in a terminal -------------
+    def rows(self):
+        """(quantity, value with its engineering unit, field name) for each field.
+
+        Lengths in mm, forces in kN, times in s (:data:`SUMMARY_DISPLAY`); a
+        field that does not apply to the run (None) shows as "–".
+        """
+        out = []
+        for name in self.__dataclass_fields__:
+            quantity, unit, factor, fmt = SUMMARY_DISPLAY.get(name, (name, "", None, ""))
+            value = getattr(self, name)
+            if value is None:
+                text = "–"
+            elif factor is None:
+                text = str(value)
+            else:
+                text = f"{value * factor:{fmt}}" + ("" if unit == "-" else f" {unit}")
+                if name == "load_height_min_m" and value < 0:
+                    text += " (below the ground)"
+            out.append((quantity, text, name))
+        return out
+
+    def __str__(self):
+        rows = [("quantity", "value", "field"), *self.rows()]
+        widths = [max(len(row[i]) for row in rows) for i in range(2)]
+        lines = [f"{q:<{widths[0]}}  {v:>{widths[1]}}  {f}" for q, v, f in rows]
+        return "\n".join(["Summary", *lines])
+
+    def _repr_pretty_(self, printer, cycle):
+        """IPython's text form: the aligned table of :meth:`__str__`."""
+        printer.text("Summary(...)" if cycle else str(self))
+
+    def _repr_html_(self):
+        """A notebook's form: an HTML table of quantity, value, field name."""
+        import html
+
+        head = "<tr><th style='text-align:left'>quantity</th><th style='text-align:right'>value</th>" \
+               "<th style='text-align:left'>field</th></tr>"
+        body = "".join(
+            f"<tr><td style='text-align:left'>{html.escape(q)}</td><td style='text-align:right'>"
+            f"{html.escape(v)}</td><td style='text-align:left'><code>{html.escape(f)}</code></td></tr>"
+            for q, v, f in self.rows())
+        return (f"<table class='crane-summary'><caption>Summary</caption><thead>{head}</thead>"
+                f"<tbody>{body}</tbody></table>")
+
+
+class Result:
+    """A solved scenario: arrays, a lazily built DataFrame and a summary.
+
+    Attributes
+    ----------
+    model : CraneModel
+    method : str
+    t : ndarray, shape (n,)
+        Output times [s].
+    x : ndarray, shape (6, n)
+        State [q1, q2, q3, q̇1, q̇2, q̇3] in SI.
+    phase_index : ndarray of int, shape (n,)
+        Which of ``model.phases()`` each sample belongs to.
+    phase_starts : list of float
+        Start time of each phase reached [s].
+    events : dict
+        Event times [s], e.g. ``{"drum_stop": 5.83}``.
+    """
+
+    def __init__(self, model, method, t, x, phase_index, phase_starts, events, phases=None):
+        self.model, self.method = model, method
+        self.t, self.x = np.asarray(t), np.asarray(x)
+        self.phase_index = np.asarray(phase_index)
+        self.phase_starts = list(phase_starts)
+        self.events = dict(events)
+        self._phases = phases if phases is not None else model.phases()
+
+    @property
+    def params(self):
+        return self.model.params
+
+    @property
+    def q(self):
+        return self.x[:3]
+
+    @property
+    def qd(self):
+        return self.x[3:]
+
+    @cached_property
+    def qdd(self):
+        """Accelerations [m/s^2] from each sample's phase equations."""
+        out = np.empty_like(self.qd)
+        for k, phase in enumerate(self._phases):
+            sel = self.phase_index == k
+            if sel.any():
+                tau = self.t[sel] - self.phase_starts[k]
+                b = phase.forcing @ np.vstack([np.ones_like(tau), tau, tau * tau])
+                out[:, sel] = (phase.A @ self.x[:, sel] + b)[3:]
+        return out
+
+    @property
+    def q1(self):
+        return self.x[0]
+
+    @cached_property
+    def rope_force(self):
+        """S [N]."""
+        return self.model.rope_force(self.q, self.qd)
+
+    @cached_property
+    def girder_force(self):
+        """c1 q1 [N]."""
+        return self.params.c1 * self.x[0]
+
+    @cached_property
+    def hoist_force(self):
+        """F_p, F_k or the holding force [N]."""
+        return self.model.hoist_force(self.q, self.qd, self.qdd)
+
+    @cached_property
+    def frame(self):
+        """The time series as a pandas DataFrame indexed by ``t_s``."""
+        import pandas as pd
+
+        data = dict(zip(COLUMNS, self.x))
+        data["rope_force_N"] = self.rope_force
+        data["girder_force_N"] = self.girder_force
+        data["hoist_force_N"] = self.hoist_force
+        data["load_height_m"] = self.model.load_height(self.q)
+        data["phase"] = [self._phases[k].name for k in self.phase_index]
+        return pd.DataFrame(data, index=pd.Index(self.t, name="t_s"))
+
+    @cached_property
+    def summary(self):
+        """The :class:`Summary` of the run; peaks refined between samples."""
+        p = self.params
+        t_peak, q1_max = hermite_peak(self.t, self.x[0], self.x[3])
+        S = self.rope_force
+        # S is not a state; its slope is c_ue q̇2 + b2 q̈2
+        S_dot = p.c_ue * self.x[4] + p.b2 * self.qdd[1]
+        _, S_max = hermite_peak(self.t, S, S_dot)
+        stop = self.events.get("drum_stop")
+        return Summary(
+            case=self.model.case, method=self.method, variant=self.model.variant,
+            q1_static_m=p.q1_static, q1_max_m=q1_max, t_q1_max_s=t_peak,
+            psi_girder=q1_max / p.q1_static, rope_force_max_N=S_max,
+            psi_rope=S_max / (p.m2 * p.g),
+            drum_stop_s=None if stop is None or not math.isfinite(stop) else float(stop),
+            t_liftoff_s=None if self.events.get("liftoff") is None else float(self.events["liftoff"]),
+            load_height_min_m=float(np.min(self.model.load_height(self.q))),
+            holding_force_max_N=self._holding_force_max(),
+        )
+
+    def _holding_force_max(self):
+        """Largest holding force [N] while the brake holds the drum, or None."""
+        names = [phase.name for phase in self._phases]
+        if "held" not in names:
+            return None
+        held = self.phase_index == names.index("held")
+        return float(self.hoist_force[held].max()) if held.any() else None
+
+    def energy_balance(self):
+        """Energy terms over time [J]; see :func:`energy_balance`."""
+        return energy_balance(self)
+
+
+def energy_balance(result):
+    """Energy balance of a solution [J]: work in = ΔE_k + ΔE_p + dissipated.
+
+    The generalized force on q3 (F_p lifting, −F_k lowering; the brake's
+    holding force does no work, q̇3 = 0) does the work
+    W = ∫ Q3 q̇3 dt; the dissipation function (22) gives the rate
+    b1 q̇1² + b2 q̇2². Integrals by the cumulative Simpson rule on the samples.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by time [s], columns ``kinetic_J``, ``potential_J`` (changes
+        since t = 0), ``dissipated_J``, ``work_J`` and ``residual_J`` =
+        work − (kinetic + potential + dissipated), which should be ~0.
+    """
+    import pandas as pd  # pandas only when a frame is asked for: `import crane` stays light
+
+    model, t = result.model, result.t
+    kinetic, potential = model.energy(result.q, result.qd)
+    Q3 = model.sign * result.hoist_force
+    power_in = Q3 * result.qd[2]
+    loss = model.dissipation_power(result.qd)
+    work = _cumulative(power_in, t, result)
+    dissipated = _cumulative(loss, t, result)
+    frame = pd.DataFrame({
+        "kinetic_J": kinetic - kinetic[0],
+        "potential_J": potential - potential[0],
+        "dissipated_J": dissipated,
+        "work_J": work,
+    }, index=pd.Index(t, name="t_s"))
+    frame["residual_J"] = frame["work_J"] - frame[["kinetic_J", "potential_J", "dissipated_J"]].sum(axis=1)
+    return frame
+
+
+def _cumulative(rate, t, result):
+    """∫ rate dt from 0, piecewise over phases (Simpson does not cross a kink)."""
+    out = np.zeros_like(rate)
+    offset = 0.0
+    boundaries = np.flatnonzero(np.diff(result.phase_index)) + 1
+    edges = [0, *boundaries.tolist(), len(t)]
+    for a, b in zip(edges[:-1], edges[1:]):
+        # include the previous sample so each piece joins the last
+        start = max(a - 1, 0)
+        seg_t, seg_r = t[start:b], rate[start:b]
+        if len(seg_t) >= 3:
+            part = cumulative_simpson(seg_r, x=seg_t, initial=0.0)
+        elif len(seg_t) == 2:
+            part = np.array([0.0, 0.5 * (seg_r[0] + seg_r[1]) * (seg_t[1] - seg_t[0])])
+        else:
+            part = np.zeros(len(seg_t))
+        out[start:b] = offset + part
+        offset = out[b - 1]
+    return out
