@@ -21,7 +21,7 @@ from crane.physics.liftoff import LiftoffModel
 from crane.physics.model import CraneModel
 from crane.numerics.solvers import DEFAULT_T_END, solve
 from crane.numerics.sweeps import (
-    _augment, _taylor_matrix, sweep, sweep_speed_rope_length, sweep_T_load, sweep_tk_speed, vary_grid,
+    _augment, _taylor_matrix, sweep, sweep_speed_rope_length, sweep_T_load, sweep_tk_speed,
 )
 
 DT = 2.5e-4
@@ -67,29 +67,25 @@ def check_against_single(s, params, case, variant="paper", drive="speed"):
                     assert times[i, j] == pytest.approx(expected, abs=1e-9)
 
 
-def test_vary_grid_is_varied_bit_for_bit(table1):
-    rng = np.random.default_rng(7)
-    points = dict(T=rng.uniform(0.1, 5, 6), t_k=rng.uniform(0.2, 5, 6), rope_length=rng.uniform(0.25, 2, 6),
-                  load=rng.uniform(25, 1000, 6), speed=rng.uniform(0.02, 0.5, 6))
-    points["T"][0], points["load"][1], points["rope_length"][2] = table1.T, table1.m2, table1.l
-    grid = vary_grid(table1, **points)
-    for k in range(6):
-        one = table1.varied(**{name: float(v[k]) for name, v in points.items()})
-        for field, values in grid.items():
-            assert values[k] == getattr(one, field), field
-    # no slider: the reference itself
-    assert {k: float(v) for k, v in vary_grid(table1).items()} == table1.as_dict()
+def test_sweep_points_are_varied_sets(table1):
+    """The sweep's scenarios are params.varied(...) (one slider function, vary, behind both)."""
+    s = sweep(table1, "braking", t_k=[0.5, 2.0], load=[100.0, 600.0])
+    for i, t_k in enumerate(s.x):
+        for j, load in enumerate(s.y):
+            q = table1.varied(t_k=float(t_k), load=float(load))
+            assert s.q1_static_m[i, j] == q.q1_static
 
 
 @pytest.mark.parametrize("bad, match", [
-    (dict(T=[1.0, -1.0]), r"T must be a finite number > 0 s, got -1.0 s"),
+    (dict(T=[1.0, -1.0]), r"T \(acceleration time\) must be a finite number > 0 s, got -1.0 s"),
     (dict(rope_length=[2.5]), r"rope_length must be <= H = 2.0 m"),
-    (dict(load=[np.nan]), r"load must be a finite number > 0 kg"),
+    (dict(load=[np.nan]), r"load \(load mass\) must be a finite number > 0 kg"),
     (dict(height=[1.0]), r"unknown slider 'height'"),
 ])
-def test_vary_grid_rejects_bad_values(table1, bad, match):
+def test_sweep_rejects_bad_slider_values(table1, bad, match):
+    axes = {**bad, **({"speed": [0.14]} if "speed" not in bad else {"T": [1.5]})}
     with pytest.raises(CraneInputError, match=match):
-        vary_grid(table1, **bad)
+        sweep(table1, **axes)
 
 
 @pytest.mark.parametrize("variant", ["paper", "rope-loaded"])

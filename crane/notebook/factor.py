@@ -34,7 +34,7 @@ from crane.analysis.stress import (DYNAMIC_COEFFICIENT_PAPER, SIGMA_BRAKING_PAPE
                        SIGMA_STANDARDS_PAPER, paper_stress_comparison)
 from crane.params.errors import CraneInputError
 from crane.physics.liftoff import rope_factor_rigid_girder
-from crane.params.parameters import CraneParameters
+from crane.params.parameters import SLIDERS, CraneParameters
 from crane.figures.plotting import label, live_figure, text_size
 from crane.numerics.solvers import solve
 from crane.numerics.sweeps import sweep
@@ -606,7 +606,6 @@ AXIS_LABELS = {
     "speed": "Hoisting speed $v$ [m/s]", "rope_length": "Rope length $l$ [m]",
 }
 QUANTITY_LABELS = {"psi_girder": r"Girder factor $\psi$ [-]", "psi_rope": r"Rope factor $\psi_{rope}$ [-]"}
-_REFERENCE = {"T": "T", "t_k": "t_k", "load": "m2", "speed": "v_diz", "rope_length": "l"}
 
 
 def factor_map(params, key, n=MAP_POINTS):
@@ -1035,7 +1034,7 @@ class MapExplorer(LectureFigure):
         ax.set_xlim(s.x[0], s.x[-1])
         ax.set_ylim(s.y[0], s.y[-1])
         p = self.base
-        ref = (getattr(p, _REFERENCE[spec.x[0]]), getattr(p, _REFERENCE[spec.y[0]]))
+        ref = (getattr(p, SLIDERS[spec.x[0]].field), getattr(p, SLIDERS[spec.y[0]].field))
         self.star.set_data([ref[0]], [ref[1]])
         if spec.case == "liftoff" and spec.drive == "speed":
             # b2 ∝ 1/l (slider rule), so b2 v = m2 g on v = m2 g l / (b2,ref l_ref)

@@ -16,6 +16,7 @@ import numpy as np
 
 from crane.figures.exports import export_figure, parameter_stem
 from crane.figures.plotting import canvas_shown, lecture_text, screen_figure
+from crane.params.parameters import SLIDERS as PARAMETER_SLIDERS
 
 
 @dataclass(frozen=True)
@@ -31,13 +32,10 @@ class SliderSpec:
     fmt: str = ".2f"
 
 
-#: The workbook's sliders; ranges are valid for every combination.
+#: The workbook's sliders: the five of the slider rules (:data:`crane.params.parameters.SLIDERS`,
+#: ranges valid for every combination) and two of the explorers.
 SLIDERS = {
-    "T": SliderSpec("acceleration time T", "s", 0.1, 5.0, 0.05),
-    "t_k": SliderSpec("braking time t_k", "s", 0.2, 5.0, 0.05),
-    "rope_length": SliderSpec("rope length l", "m", 0.25, 2.0, 0.05),
-    "load": SliderSpec("load m2", "kg", 25.0, 1000.0, 25.0, fmt=".0f"),
-    "speed": SliderSpec("hoisting speed v", "m/s", 0.02, 0.5, 0.01),
+    **{name: SliderSpec(s.label, s.unit, s.min, s.max, s.step, fmt=s.fmt) for name, s in PARAMETER_SLIDERS.items()},
     # the braking explorer's floor: from the longest rope (the load then hangs at the
     # floor) to above the lowest point of the slowest braking run of the other sliders
     "H": SliderSpec("lifting height H", "m", 2.0, 15.0, 0.1, fmt=".1f"),

@@ -5,8 +5,8 @@ speed`` for braking, ``speed × rope_length`` for lifting and lift-off, or any
 two of the sliders) and returns the girder factor ψ = q1,max/q1st, the peak
 deflection [m], the rope factor ψ_rope = S_max/(m2 g), the time of the peak
 and the event times (drum stop, lift-off). The parameters of each scenario
-follow :meth:`crane.params.parameters.CraneParameters.varied` exactly
-(:func:`vary_grid` applies the same rules to arrays). Each scenario gives what
+follow the slider rules of :func:`crane.params.parameters.vary`, the one
+function behind :meth:`~crane.params.parameters.CraneParameters.varied` too. Each scenario gives what
 ``crane.numerics.solvers.solve(params.varied(...), case, variant=...).summary`` gives,
 over the same window [0, t_end].
 
@@ -85,11 +85,9 @@ import numpy as np
 from crane.params.errors import CraneInputError
 from crane.physics.liftoff import DRUM, GROUND, constrained_first_order
 from crane.physics.model import KINEMATICS, VARIANTS, check_choice
-from crane.params.parameters import FIELDS, SLIDERS
+from crane.params.parameters import SLIDERS, vary
 from crane.numerics.solvers import DEFAULT_T_END
 
-#: Unit of each slider [SI].
-SLIDER_UNITS = {"T": "s", "t_k": "s", "rope_length": "m", "load": "kg", "speed": "m/s"}
 CASES = ("lifting", "braking", "liftoff")
 FAST_PATHS = ("auto", "closed-form", "batch")
 DRIVES = ("speed", "force")
@@ -99,87 +97,6 @@ _TAYLOR_ORDER = 20      # terms of the Taylor series of exp(G s), ρ s <= 0.4
 _RHO_STEP = 0.4         # ρ(A) h of the batched path
 _SAMPLES_PER_PERIOD = 16  # closed form: samples per undamped period
 _CLOSED_BISECTIONS = 36  # interval/2^36: the value is exact to round-off
-
-
-# -- parameters ----------------------------------------------------------------
-def vary_grid(params, **sliders):
-    """:meth:`CraneParameters.varied` over arrays: the slider rules, vectorised.
-
-    Parameters
-    ----------
-    params : CraneParameters
-        The reference set.
-    **sliders : array_like
-        Any of ``T`` [s], ``t_k`` [s], ``rope_length`` [m], ``load`` [kg],
-        ``speed`` [m/s]; arrays broadcast against each other.
-
-    Returns
-    -------
-    dict
-        Field name -> ndarray of the broadcast shape, in SI, exactly (bit for
-        bit) the fields ``params.varied(...)`` gives for each element.
-
-    Notes
-    -----
-    The rules of :meth:`CraneParameters.varied` (model notes, "Slider
-    propagation"): :math:`c_{ue} = c_{ue,ref} l_{ref}/l`, b2 likewise,
-    :math:`F_{din} = (v/T)(m_2 + J_d)`, :math:`F_k = m_2 g + (v/t_k)(m_2 + J_k)`,
-    each applied only where one of its inputs differs from the reference.
-
-    Examples
-    --------
-    >>> from crane.params.parameters import CraneParameters
-    >>> p = CraneParameters.from_table1()
-    >>> grid = vary_grid(p, T=[0.75, 1.5])
-    >>> grid["F_din"].round(6).tolist()
-    [2000.0, 1000.0]
-    """
-    unknown = [k for k in sliders if k not in SLIDERS]
-    if unknown:
-        raise CraneInputError(f"unknown slider {unknown[0]!r}; valid: {', '.join(SLIDERS)}")
-    arrays = {}
-    for name, value in sliders.items():
-        unit = SLIDER_UNITS[name]
-        try:
-            a = np.asarray(value, dtype=float)
-        except (TypeError, ValueError):
-            raise CraneInputError(f"{name} must be finite numbers > 0 {unit}, got {value!r}") from None
-        bad = ~np.isfinite(a) | (a <= 0)
-        if bad.any():
-            raise CraneInputError(
-                f"{name} must be a finite number > 0 {unit}, got {float(a[bad].flat[0])!r} {unit}")
-        arrays[name] = a
-    shape = np.broadcast_shapes(*(a.shape for a in arrays.values())) if arrays else ()
-    p = params
-    base = p.as_dict()
-    out = {k: np.full(shape, v, dtype=float) for k, v in base.items()}
-    T = np.broadcast_to(arrays.get("T", p.T), shape)
-    t_k = np.broadcast_to(arrays.get("t_k", p.t_k), shape)
-    l = np.broadcast_to(arrays.get("rope_length", p.l), shape)
-    m2 = np.broadcast_to(arrays.get("load", p.m2), shape)
-    v = np.broadcast_to(arrays.get("speed", p.v_diz), shape)
-    too_long = l > p.H
-    if too_long.any():
-        raise CraneInputError(
-            f"rope_length must be <= H = {p.H} m (the load hangs above the ground), "
-            f"got {float(l[too_long].flat[0])} m")
-    out.update(T=T.copy(), t_k=t_k.copy(), l=l.copy(), m2=m2.copy(), v_diz=v.copy())
-    rope = l != p.l
-    out["c_ue"] = np.where(rope, p.c_ue * p.l / l, p.c_ue)
-    out["b2"] = np.where(rope, p.b2 * p.l / l, p.b2)
-    drive = (T != p.T) | (v != p.v_diz) | (m2 != p.m2)
-    out["F_din"] = np.where(drive, (v / T) * (m2 + p.drive_inertia), p.F_din)
-    brake = (t_k != p.t_k) | (v != p.v_diz) | (m2 != p.m2)
-    out["F_k"] = np.where(brake, m2 * p.g + (v / t_k) * (m2 + p.brake_inertia), p.F_k)
-    for name in ("c_ue", "b2", "F_din", "F_k"):
-        meaning, unit, zero_ok = FIELDS[name]
-        a = out[name]
-        bad = ~np.isfinite(a) | ((a < 0) if zero_ok else (a <= 0))
-        if bad.any():
-            raise CraneInputError(
-                f"{name} ({meaning}) must be a finite number {'>= 0' if zero_ok else '> 0'} {unit}, "
-                f"got {float(a[bad].flat[0])!r} {unit} from the slider rules")
-    return out
 
 
 # -- the result ------------------------------------------------------------------
@@ -194,7 +111,7 @@ class Sweep:
     x_name, y_name : str
         Slider names of the axes, e.g. ``"T"`` and ``"load"``.
     x, y : ndarray
-        Axis values [SI unit of the slider, :data:`SLIDER_UNITS`].
+        Axis values [SI unit of the slider, :data:`crane.params.parameters.SLIDERS`].
     psi_girder : ndarray
         q1,max / q1st [-].
     q1_max_m : ndarray
@@ -1067,7 +984,7 @@ def sweep(params, case="lifting", *, variant="paper", drive="speed", t_end=None,
     if not (isinstance(t_end, (int, float)) and math.isfinite(t_end) and t_end > 0):
         raise CraneInputError(f"t_end must be a finite number > 0 s, got {t_end!r}")
     X, Y = np.meshgrid(x, y, indexing="ij")
-    grid = vary_grid(params, **{x_name: X, y_name: Y})
+    grid = vary(params, **{x_name: X, y_name: Y})
     P = {k: v.ravel() for k, v in grid.items()}
     n = X.size
     closed = variant == "paper" and case in ("lifting", "braking")

@@ -12,8 +12,10 @@ quantities with it; at the reference values it returns the set unchanged.
 from dataclasses import dataclass, fields, replace
 import math
 
+import numpy as np
+
+from crane.params.errors import CraneInputError, check_array, check_positive
 from crane.params.table1 import TABLE1_CSV, load_table1
-from crane.params.errors import CraneInputError, check_positive
 
 #: What each field is, its SI unit and whether zero is allowed (damping only).
 FIELDS = {
@@ -35,8 +37,110 @@ FIELDS = {
     "g": ("gravitational acceleration", "m/s^2", False),
 }
 
-#: Slider names of :meth:`CraneParameters.varied` and the field each one sets.
-SLIDERS = {"T": "T", "t_k": "t_k", "rope_length": "l", "load": "m2", "speed": "v_diz"}
+@dataclass(frozen=True)
+class Slider:
+    """One slider of :meth:`CraneParameters.varied`: the field it sets, its SI unit and range.
+
+    The range [min, max] is one in which every combination of the five sliders gives a valid
+    parameter set (the notebooks' sliders and the sweeps' default grids use it).
+    """
+
+    field: str
+    label: str
+    unit: str
+    min: float
+    max: float
+    step: float
+    fmt: str = ".2f"
+
+
+#: The workbook's sliders (SI): name -> the field it sets, label, unit and range.
+SLIDERS = {
+    "T": Slider("T", "acceleration time T", "s", 0.1, 5.0, 0.05),
+    "t_k": Slider("t_k", "braking time t_k", "s", 0.2, 5.0, 0.05),
+    "rope_length": Slider("l", "rope length l", "m", 0.25, 2.0, 0.05),
+    "load": Slider("m2", "load m2", "kg", 25.0, 1000.0, 25.0, fmt=".0f"),
+    "speed": Slider("v_diz", "hoisting speed v", "m/s", 0.02, 0.5, 0.01),
+}
+
+
+def vary(params, **sliders):
+    r"""The slider rules (model notes, "Slider propagation"), array-first.
+
+    Parameters
+    ----------
+    params : CraneParameters
+        The reference set (index ref).
+    **sliders : float or array_like
+        Any of ``T`` [s], ``t_k`` [s], ``rope_length`` [m], ``load`` [kg], ``speed`` [m/s]
+        (:data:`SLIDERS`); arrays broadcast against each other.
+
+    Returns
+    -------
+    dict
+        Field name -> ndarray of the broadcast shape [SI]: every field of the set, with
+        l, m2, T, t_k, v_diz as given and
+
+        .. math:: c_{ue} = c_{ue,ref}\,l_{ref}/l, \quad b_2 = b_{2,ref}\,l_{ref}/l, \quad
+                  F_{din} = (v/T)(m_2 + J_d), \quad F_k = m_2 g + (v/t_k)(m_2 + J_k),
+
+        each rule applied only where one of its inputs differs from the reference (so that the
+        reference values return the set unchanged, to the bit).
+
+    Raises
+    ------
+    CraneInputError
+        An unknown slider, a value that is not a finite number > 0 in its unit, a rope longer
+        than H, or a derived force that the rules make <= 0.
+
+    Notes
+    -----
+    Rope reeving ratio i_k = 1 and the machinery fixed. Eq. (3): the rope's E_u A_u =
+    c_ue,ref l_ref is kept; b2 scales like c_ue (same loss factor). Every term of eq. (8) is
+    proportional to v/T, so F_din = (v/T)(m2 + J_d), J_d = F_din,ref T_ref/v_ref − m2,ref
+    (:attr:`CraneParameters.drive_inertia`); the inertia terms of eq. (9) are proportional to
+    v/t_k, so F_k = m2 g + (v/t_k)(m2 + J_k), J_k = (F_k,ref − m2,ref g) t_k,ref/v_ref − m2,ref
+    (:attr:`CraneParameters.brake_inertia`). Q = m2 g, q1st and f_st follow from m2. J_d and J_k
+    are invariant, so varying twice equals varying once.
+
+    Examples
+    --------
+    >>> p = CraneParameters.from_table1()
+    >>> vary(p, T=[0.75, 1.5])["F_din"].round(6).tolist()
+    [2000.0, 1000.0]
+    """
+    unknown = [k for k in sliders if k not in SLIDERS]
+    if unknown:
+        raise CraneInputError(f"unknown slider {unknown[0]!r}; valid: {', '.join(SLIDERS)}")
+    arrays = {name: check_array(f"{name} ({FIELDS[SLIDERS[name].field][0]})", value, SLIDERS[name].unit)
+              for name, value in sliders.items()}
+    shape = np.broadcast_shapes(*(np.shape(a) for a in arrays.values())) if arrays else ()
+    p = params
+    out = {k: np.full(shape, v, dtype=float) for k, v in p.as_dict().items()}
+    for name, a in arrays.items():
+        out[SLIDERS[name].field] = np.broadcast_to(a, shape).astype(float)
+    T, t_k, l, m2, v = (out[k] for k in ("T", "t_k", "l", "m2", "v_diz"))
+    too_long = l > p.H
+    if too_long.any():
+        raise CraneInputError(
+            f"rope_length sets l (initial rope length), which must be <= H = {p.H} m (the load hangs above the ground), "
+            f"got {float(l[too_long].flat[0])} m")
+    rope = l != p.l
+    out["c_ue"] = np.where(rope, p.c_ue * p.l / l, p.c_ue)
+    out["b2"] = np.where(rope, p.b2 * p.l / l, p.b2)
+    drive = (T != p.T) | (v != p.v_diz) | (m2 != p.m2)
+    out["F_din"] = np.where(drive, (v / T) * (m2 + p.drive_inertia), p.F_din)
+    brake = (t_k != p.t_k) | (v != p.v_diz) | (m2 != p.m2)
+    out["F_k"] = np.where(brake, m2 * p.g + (v / t_k) * (m2 + p.brake_inertia), p.F_k)
+    for name in ("c_ue", "b2", "F_din", "F_k"):
+        meaning, unit, zero_ok = FIELDS[name]
+        a = out[name]
+        bad = ~np.isfinite(a) | ((a < 0) if zero_ok else (a <= 0))
+        if bad.any():
+            raise CraneInputError(
+                f"{name} ({meaning}) must be a finite number {'>= 0' if zero_ok else '> 0'} {unit}, "
+                f"got {float(a[bad].flat[0])!r} {unit} from the slider rules")
+    return out
 
 
 @dataclass(frozen=True)
@@ -108,39 +212,18 @@ class CraneParameters:
             )
         return replace(self, **si_values)
 
-    def varied(self, *, T=None, t_k=None, rope_length=None, load=None, speed=None):
-        """A copy for the sliders, with the propagation rules of the model notes.
+    def varied(self, **sliders):
+        """A copy for the sliders: :func:`vary`'s rules applied to one value of each.
 
         Parameters
         ----------
-        T : float, optional
-            Acceleration time [s].
-        t_k : float, optional
-            Braking time [s].
-        rope_length : float, optional
-            Initial rope length l [m].
-        load : float, optional
-            Load mass m2 [kg].
-        speed : float, optional
-            Hoisting speed v_diz [m/s].
+        **sliders : float or None
+            Any of ``T`` [s], ``t_k`` [s], ``rope_length`` [m], ``load`` [kg],
+            ``speed`` [m/s] (:data:`SLIDERS`); None keeps the reference value.
 
         Returns
         -------
         CraneParameters
-
-        Notes
-        -----
-        Rope reeving ratio i_k = 1 and the machinery fixed; this set is the
-        reference (index ref). Eq. (3): the rope's E_u*A_u = c_ue,ref*l_ref is
-        kept, so :math:`c_{ue} = E_u A_u / l`; b2 scales like c_ue (same loss
-        factor). Every term of eq. (8) is proportional to v/T, so
-        :math:`F_{din} = (v/T)(m_2 + J_d)` with
-        :math:`J_d = F_{din,ref} T_{ref}/v_{ref} - m_{2,ref}`; the inertia terms
-        of eq. (9) are proportional to v/t_k, so
-        :math:`F_k = m_2 g + (v/t_k)(m_2 + J_k)` with
-        :math:`J_k = (F_{k,ref} - m_{2,ref} g)\\,t_{k,ref}/v_{ref} - m_{2,ref}`.
-        Q = m2*g, q1st and f_st follow from m2. J_d and J_k are invariant, so
-        varying twice equals varying once.
 
         Examples
         --------
@@ -150,20 +233,12 @@ class CraneParameters:
         >>> round(p.varied(T=0.75).F_din)
         2000
         """
-        T = self.T if T is None else check_positive("T (acceleration time)", T, "s")
-        t_k = self.t_k if t_k is None else check_positive("t_k (braking time)", t_k, "s")
-        l = self.l if rope_length is None else check_positive("rope_length", rope_length, "m")
-        m2 = self.m2 if load is None else check_positive("load", load, "kg")
-        v = self.v_diz if speed is None else check_positive("speed", speed, "m/s")
-        changes = dict(T=T, t_k=t_k, l=l, m2=m2, v_diz=v)
-        if l != self.l:
-            changes["c_ue"] = self.c_ue * self.l / l
-            changes["b2"] = self.b2 * self.l / l
-        if (T, v, m2) != (self.T, self.v_diz, self.m2):
-            changes["F_din"] = (v / T) * (m2 + self.drive_inertia)
-        if (t_k, v, m2) != (self.t_k, self.v_diz, self.m2):
-            changes["F_k"] = m2 * self.g + (v / t_k) * (m2 + self.brake_inertia)
-        return replace(self, **changes)
+        sliders = {name: value for name, value in sliders.items() if value is not None}
+        for name, value in sliders.items():
+            if name in SLIDERS and np.ndim(value) != 0:
+                raise CraneInputError(f"{name} must be one number for varied(), got {value!r}; "
+                                      "vary() takes arrays")
+        return replace(self, **{k: float(a) for k, a in vary(self, **sliders).items()})
 
     # -- derived quantities ---------------------------------------------------
     def m3(self, case):
