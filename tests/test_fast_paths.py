@@ -9,7 +9,8 @@ from crane.numerics.exact import augmented, propagate
 
 
 def test_doubling_equals_step_by_step(table1):
-    G = augmented(CraneModel(table1, "lifting").phases()[0])
+    start = CraneModel(table1, "lifting").phases()[0]
+    G = augmented(start.A, start.forcing)
     Phi = expm(G * 1e-3)
     y = np.concatenate([CraneModel(table1, "lifting").initial_state(), [1.0, 0.0, 0.0]])
     fast = propagate(Phi, y, 777)

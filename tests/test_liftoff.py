@@ -50,11 +50,12 @@ def test_rope_force_reaches_the_weight_at_the_event(table1, drive):
     r = run_model(model)
     t_lo = r.events["liftoff"]
     k = int(np.searchsorted(r.t, t_lo)) - 1  # last sample on the ground
-    G = augmented(model.phases()[0])
-    y = np.concatenate([r.x[:, k], [1.0, r.t[k], r.t[k] ** 2]])  # local time = t here
+    ground = model.phases()[0]
+    G = augmented(ground.A, ground.forcing)
+    y = np.concatenate([r.x[:, k], [1.0, r.t[k], r.t[k] ** 2]])
     x = (expm(G * (t_lo - r.t[k])) @ y)[:6]
     assert model.rope_force(x[:3], x[3:]) == pytest.approx(table1.m2 * table1.g, rel=1e-12)
-    assert r.phase_index[k] == 0 and r.phase_index[k + 1] == 1
+    assert r.phase_index[k] == 0 and r.phase_index[k + 1] == ground.next_by_event
 
 
 def test_speed_drive_liftoff_time_is_the_closed_form(table1):

@@ -203,11 +203,12 @@ def test_bad_time_grid(table1):
         solve(table1, t_end=-1)
 
 
-def test_locked_coordinate_has_no_motion():
+def test_a_held_coordinate_does_not_accelerate():
+    """First-order form with q2 held (g = (0, 1)): q̈2 = 0 and q1 obeys its own 1-DOF equation."""
     M = np.array([[2.0, 1.0], [1.0, 3.0]])
-    A, forcing = first_order(M, np.zeros((2, 2)), np.diag([4.0, 0.0]), np.array([[1.0], [5.0]]), locked=(1,))
-    assert np.all(A[1] == 0) and np.all(A[3] == 0) and forcing[3, 0] == 0
-    assert A[2, 0] == pytest.approx(-4.0 / 2.0)
+    A, forcing = first_order(M, np.zeros((2, 2)), np.diag([4.0, 0.0]), np.array([[1.0], [5.0]]), [[0.0, 1.0]])
+    assert np.abs(A[3]).max() < 1e-15 and abs(forcing[3, 0]) < 1e-15
+    assert A[2, 0] == pytest.approx(-4.0 / 2.0) and forcing[2, 0] == pytest.approx(1.0 / 2.0)
 
 
 def test_brake_holds_table1_with_little_margin(table1):

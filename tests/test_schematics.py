@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from crane.figures import schematics as S
+from crane.notebook.animation import animation_player
 from crane.params.errors import CraneInputError
 from crane.params.parameters import CraneParameters
 from crane.numerics.solvers import solve
@@ -158,7 +159,7 @@ def test_funcanimation_and_player(lifting):
     assert isinstance(movie, FuncAnimation)
     assert len(list(movie.new_frame_seq())) == anim.n_frames
     anim.fig.canvas.draw()                      # starts it (no "deleted without rendering" warning)
-    widget = anim.player()
+    widget = animation_player(anim)
     anim.slider.value = 7
     assert anim.current == 7
     assert anim.time_text.get_text() == f"$t$ = {lifting.t[anim.indices[7]]:.3f} s"

@@ -19,9 +19,10 @@ from crane.analysis.modes import natural_frequencies
 from crane.params.errors import CraneInputError
 from crane.physics.liftoff import LiftoffModel
 from crane.physics.model import CraneModel
+from crane.numerics.exact import augmented
 from crane.numerics.solvers import DEFAULT_T_END, solve
 from crane.numerics.sweeps import (
-    _augment, _taylor_matrix, sweep, sweep_speed_rope_length, sweep_T_load, sweep_tk_speed,
+    _taylor_matrix, sweep, sweep_speed_rope_length, sweep_T_load, sweep_tk_speed,
 )
 
 DT = 2.5e-4
@@ -78,7 +79,7 @@ def test_sweep_points_are_varied_sets(table1):
 
 @pytest.mark.parametrize("bad, match", [
     (dict(T=[1.0, -1.0]), r"T \(acceleration time\) must be a finite number > 0 s, got -1.0 s"),
-    (dict(rope_length=[2.5]), r"rope_length must be <= H = 2.0 m"),
+    (dict(rope_length=[2.5]), r"rope_length sets l .* must be <= H = 2.0 m"),
     (dict(load=[np.nan]), r"load \(load mass\) must be a finite number > 0 kg"),
     (dict(height=[1.0]), r"unknown slider 'height'"),
 ])
@@ -190,8 +191,7 @@ def test_immediate_liftoff_is_outside_the_speed_drive(table1):
 def test_taylor_exponential_matches_expm(table1):
     for case, variant in (("lifting", "paper"), ("braking", "rope-loaded")):
         phase = CraneModel(table1, case, variant).phases()[0]
-        A, forcing = phase.A[None], phase.forcing[None]
-        G = _augment(A, forcing)
+        G = augmented(phase.A[None], phase.forcing[None])
         rho = np.abs(np.linalg.eigvals(phase.A)).max()
         h = np.array([0.4 / rho])
         Phi = _taylor_matrix(G, h)[0]

@@ -55,10 +55,8 @@ def reference_q1(params, t_end=T_END, dt=DT, digits=30):
     y = mp.matrix([*map(mp.mpf, model.initial_state()), 1, 0, 0])
     q1 = [y[0]]
     for phase, steps in ((start, min(n_start, n_all)), (steady, max(n_all - n_start, 0))):
-        G = mp.matrix(augmented(phase).tolist())
+        G = mp.matrix(augmented(phase.A, phase.forcing).tolist())   # forcing in the run's time t
         Phi = mp.expm(G * mp.mpf(dt))
-        if phase is steady:  # a new phase starts its local time at zero
-            y[7], y[8] = 0, 0
         for _ in range(steps):
             y = Phi * y
             q1.append(y[0])

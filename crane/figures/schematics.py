@@ -27,10 +27,12 @@ Every ``draw_*`` function draws on a given Matplotlib ``ax``, hides its axes
 Nothing here changes Matplotlib's global style.
 """
 import numpy as np
+from matplotlib.animation import FuncAnimation
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle
 
 from crane.figures.plotting import freeze_layout, screen_figure
+from crane.params.errors import check_positive
 from crane.params.units import KN, MM
 
 # colours: one per body, forces red, coordinates dark blue
@@ -618,8 +620,6 @@ class ModelAnimation:
 
     def __init__(self, result, scale=None, rope_scale=None, travel_scale=None, t_max=None, frame_dt=None,
                  ax=None, trace=True):
-        from crane.params.errors import check_positive
-
         self.result = result
         t = result.t
         t_max = t[-1] if t_max is None else check_positive("t_max", t_max, "s")
@@ -747,44 +747,5 @@ class ModelAnimation:
         Keep a reference to it while it plays; save it with
         ``anim.animation().save("lifting.gif", writer="pillow")``.
         """
-        from matplotlib.animation import FuncAnimation
-
         return FuncAnimation(self.fig, self.frame, frames=range(self.n_frames), interval=interval_ms,
                              blit=False, **kwargs)
-
-    def player(self, interval_ms=60):
-        """An ipywidgets player: Play and a frame slider linked in the browser, and the figure.
-
-        Works with ipympl in JupyterLab and in Voila; with the inline backend
-        the figure is re-shown in an Output widget.
-        """
-        import ipywidgets as W
-
-        play = W.Play(min=0, max=self.n_frames - 1, step=1, interval=interval_ms, value=0,
-                      description="play")
-        slider = W.IntSlider(min=0, max=self.n_frames - 1, value=0, description="frame",
-                             continuous_update=True, layout=W.Layout(width="28em"))
-        W.jslink((play, "value"), (slider, "value"))
-        if isinstance(self.fig.canvas, W.DOMWidget):
-            canvas = self.fig.canvas
-            screen_figure(self.fig)
-
-            def show(change):
-                self.frame(change["new"])
-                self.fig.canvas.draw_idle()
-        else:
-            from IPython.display import display
-
-            canvas = W.Output()
-            with canvas:
-                display(self.fig)
-
-            def show(change):
-                self.frame(change["new"])
-                with canvas:
-                    canvas.clear_output(wait=True)
-                    display(self.fig)
-
-        slider.observe(show, names="value")
-        self.play, self.slider = play, slider
-        return W.VBox([W.HBox([play, slider]), canvas])

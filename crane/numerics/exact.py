@@ -1,10 +1,12 @@
 """Exact solution of a phase through the matrix exponential.
 
-In a phase, ẋ = A x + c0 + c1 τ + c2 τ². With w = (1, τ, τ²), ẇ = N w, the
+In a phase, ẋ = A x + c0 + c1 t + c2 t². With w = (1, t, t²), ẇ = N w, the
 augmented state y = (x, w) obeys ẏ = G y with G = [[A, C], [0, N]], so
-y(τ) = exp(G τ) y(0) exactly (the forcing is a polynomial). On a uniform grid
-the solution is propagated by Φ = exp(G Δt): y_{k+1} = Φ y_k, evaluated for all
-samples at once by doubling (Φ, Φ², Φ⁴, ... applied to blocks of samples).
+y(t0 + τ) = exp(G τ) y(t0) exactly (the forcing is a polynomial). On a uniform
+grid the solution is propagated by Φ = exp(G Δt): y_{k+1} = Φ y_k, evaluated for
+all samples at once by doubling (Φ, Φ², Φ⁴, ... applied to blocks of samples).
+The sweeps (:mod:`crane.numerics.sweeps`) step batches of scenarios with the
+same augmented matrices (:func:`augmented`) and jump ahead with :func:`power_apply`.
 
 Reference: C. Van Loan, "Computing integrals involving the matrix
 exponential", IEEE Trans. Automatic Control 23 (1978) 395-404.
@@ -17,14 +19,23 @@ from scipy.optimize import brentq
 _N = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 2.0, 0.0]])
 
 
-def augmented(phase):
-    """G = [[A, C], [0, N]] of shape (9, 9) for a phase."""
-    n, m = phase.A.shape[0], phase.forcing.shape[1]
-    G = np.zeros((n + m, n + m))
-    G[:n, :n] = phase.A
-    G[:n, n:] = phase.forcing
-    G[n:, n:] = _N[:m, :m]
+def augmented(A, forcing):
+    """G = [[A, C], [0, N]], shape (..., 9, 9), for a phase's A (..., 6, 6) and forcing (..., 6, m)."""
+    n, m = A.shape[-1], forcing.shape[-1]
+    lead = np.broadcast_shapes(A.shape[:-2], forcing.shape[:-2])
+    G = np.zeros(lead + (n + m, n + m))
+    G[..., :n, :n] = A
+    G[..., :n, n:] = forcing
+    G[..., n:, n:] = _N[:m, :m]
     return G
+
+
+def augmented_state(x, t):
+    """y = (x, 1, t, t²) for states x (..., 6) at times t [s]."""
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    t = np.broadcast_to(t, x.shape[:-1])
+    return np.concatenate([x, np.ones(t.shape + (1,)), t[..., None], (t * t)[..., None]], axis=-1)
 
 
 def propagate(Phi, y_first, count):
@@ -40,6 +51,22 @@ def propagate(Phi, y_first, count):
         filled += take
         power = power @ power
     return Y
+
+
+def power_apply(Phi, y, k):
+    """Φ^k y for a batch (Φ (c, 9, 9), y (c, 9), k (c,) whole numbers >= 0), by binary powers.
+
+    The same squarings as :func:`propagate`, kept only where k has a bit set.
+    """
+    out, power, k = y.copy(), Phi.copy(), np.asarray(k).astype(np.int64).copy()
+    while True:
+        odd = np.flatnonzero(k & 1)
+        if len(odd):
+            out[odd] = np.einsum("kij,kj->ki", power[odd], out[odd])
+        k >>= 1
+        if not k.any():
+            return out
+        power = power @ power
 
 
 def _locate_event(G, event, y_a, width):
@@ -95,9 +122,9 @@ def run_phase(phase, t0, x0, t_out, t_stop):
     hit : bool
         Whether the phase's event ended it.
     """
-    G = augmented(phase)
+    G = augmented(phase.A, phase.forcing)
     n = x0.shape[0]
-    y0 = np.concatenate([x0, [1.0, 0.0, 0.0][: G.shape[0] - n]])
+    y0 = augmented_state(x0, t0)
     taus = t_out - t0
     if len(taus):
         y_first = expm(G * taus[0]) @ y0

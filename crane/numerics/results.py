@@ -165,7 +165,7 @@ class Result:
     phase_index : ndarray of int, shape (n,)
         Which of ``model.phases()`` each sample belongs to.
     phase_starts : list of float
-        Start time of each phase reached [s].
+        Start time of each of ``model.phases()`` [s], NaN for a phase not reached.
     events : dict
         Event times [s], e.g. ``{"drum_stop": 5.83}``.
     """
@@ -197,8 +197,8 @@ class Result:
         for k, phase in enumerate(self._phases):
             sel = self.phase_index == k
             if sel.any():
-                tau = self.t[sel] - self.phase_starts[k]
-                b = phase.forcing @ np.vstack([np.ones_like(tau), tau, tau * tau])
+                t = self.t[sel]
+                b = phase.forcing @ np.vstack([np.ones_like(t), t, t * t])
                 out[:, sel] = (phase.A @ self.x[:, sel] + b)[3:]
         return out
 

@@ -8,12 +8,12 @@ import numpy as np
 from scipy.optimize import brentq
 
 
-def rk4_step(rhs, tau, x, h):
-    """One RK4 step of size h [s] from (τ, x) for ẋ = rhs(τ, x)."""
-    k1 = rhs(tau, x)
-    k2 = rhs(tau + h / 2, x + h / 2 * k1)
-    k3 = rhs(tau + h / 2, x + h / 2 * k2)
-    k4 = rhs(tau + h, x + h * k3)
+def rk4_step(rhs, t, x, h):
+    """One RK4 step of size h [s] from (t, x) for ẋ = rhs(t, x)."""
+    k1 = rhs(t, x)
+    k2 = rhs(t + h / 2, x + h / 2 * k1)
+    k3 = rhs(t + h / 2, x + h / 2 * k2)
+    k4 = rhs(t + h, x + h * k3)
     return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
@@ -31,13 +31,13 @@ def run_phase(phase, t0, x0, t_out, t_stop):
     samples = []
     for t_next in targets:
         h = t_next - t
-        x_next = rk4_step(phase.rhs, t - t0, x, h) if h > 0 else x
+        x_next = rk4_step(phase.rhs, t, x, h) if h > 0 else x
         if phase.event is not None and phase.event @ x_next <= 0.0 < phase.event @ x:
             def event_value(h_try):
-                return phase.event @ rk4_step(phase.rhs, t - t0, x, h_try)
+                return phase.event @ rk4_step(phase.rhs, t, x, h_try)
 
             h_hit = brentq(event_value, 0.0, h, xtol=1e-15, rtol=1e-15)
-            return _columns(samples, x), t + h_hit, rk4_step(phase.rhs, t - t0, x, h_hit), True
+            return _columns(samples, x), t + h_hit, rk4_step(phase.rhs, t, x, h_hit), True
         x, t = x_next, t_next
         if len(samples) < len(t_out):
             samples.append(x)

@@ -15,16 +15,16 @@ def run_phase(phase, t0, x0, t_out, t_stop, rtol=1e-8, atol=1e-12, ivp_method="R
         return X, t_stop, np.asarray(x0, float), False
     events = None
     if phase.event is not None:
-        def drum_stop(tau, x):
+        def event(t, x):
             return phase.event @ x
-        drum_stop.terminal, drum_stop.direction = True, -1
-        events = drum_stop
-    sol = solve_ivp(phase.rhs, (0.0, span), x0, method=ivp_method, t_eval=t_out - t0,
+        event.terminal, event.direction = True, -1
+        events = event
+    sol = solve_ivp(phase.rhs, (t0, t_stop), x0, method=ivp_method, t_eval=t_out,
                     dense_output=True, events=events, rtol=rtol, atol=atol)
     if not sol.success:
         raise RuntimeError(f"solve_ivp failed in phase {phase.name!r}: {sol.message}")
     if sol.status == 1:  # the event ended the integration
-        tau_hit = sol.t_events[0][0]
-        keep = sol.t <= tau_hit
-        return sol.y[:, keep], t0 + tau_hit, sol.y_events[0][0], True
-    return sol.y, t_stop, sol.sol(span), False
+        t_hit = sol.t_events[0][0]
+        keep = sol.t <= t_hit
+        return sol.y[:, keep], t_hit, sol.y_events[0][0], True
+    return sol.y, t_stop, sol.sol(t_stop), False

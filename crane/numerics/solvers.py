@@ -87,25 +87,27 @@ def run_model(model, method="exact", t_end=None, dt=1e-3, **options):
     t_end = grid[-1]
     phases = model.phases()
     x = model.initial_state()
-    t0, events, starts = 0.0, {}, []
+    t0, events, starts = 0.0, {}, [math.nan] * len(phases)
     chunks, index, times = [], [], []
-    for k, phase in enumerate(phases):
-        starts.append(t0)
-        t_stop = min(t0 + phase.duration, t_end)
-        lower = grid >= t0 if k == 0 else grid > t0
+    k, first = 0, True
+    while k is not None:
+        phase = phases[k]
+        starts[k] = t0
+        t_stop = min(phase.until, t_end)
+        lower = grid >= t0 if first else grid > t0
         t_out = grid[lower & (grid <= t_stop)]
         X, t_done, x_end, hit = run_phase(phase, t0, x, t_out, t_stop, **options)
         chunks.append(X)
         times.append(t_out[: X.shape[1]])  # the samples this phase solved, by their own times
         index.append(np.full(X.shape[1], k))
+        first, t0 = False, t_done
         if hit:
             events[phase.event_name] = t_done
-            x = phase.on_event(x_end)
+            x, k = phase.on_event(x_end), phase.next_by_event
+        elif t_done < t_end:
+            x, k = x_end, phase.next_by_time
         else:
-            x = x_end
-        t0 = t_done
-        if t0 >= t_end and not hit:
-            break
+            k = None
     X = np.concatenate(chunks, axis=1)
     return Result(model, method, np.concatenate(times), X, np.concatenate(index), starts, events, phases)
 

@@ -82,15 +82,18 @@ import math
 
 import numpy as np
 
-from crane.params.errors import CraneInputError
-from crane.physics.liftoff import DRUM, GROUND, constrained_first_order
-from crane.physics.model import KINEMATICS, VARIANTS, check_choice
-from crane.params.parameters import SLIDERS, vary
-from crane.numerics.solvers import DEFAULT_T_END
+from types import SimpleNamespace
 
-CASES = ("lifting", "braking", "liftoff")
+from crane.numerics.exact import augmented, power_apply
+from crane.numerics.solvers import DEFAULT_T_END
+from crane.params.errors import CraneInputError
+from crane.params.parameters import SLIDERS, vary
+from crane.physics.liftoff import DRIVES, liftoff_initial_state, liftoff_phases
+from crane.physics.model import DRUM, VARIANTS, check_choice, crane_initial_state, crane_phases, mass_matrix
+from crane.physics.oscillator import Oscillator
+
+CASES = ("lifting", "braking", "liftoff")   # the model's two and the lift-off
 FAST_PATHS = ("auto", "closed-form", "batch")
-DRIVES = ("speed", "force")
 
 
 _TAYLOR_ORDER = 20      # terms of the Taylor series of exp(G s), ρ s <= 0.4
@@ -168,80 +171,7 @@ class Sweep:
         return pd.DataFrame(data)
 
 
-# -- closed form: the damped oscillator ----------------------------------------------
-class _Oscillator:
-    """m ẍ + b ẋ + c x = a0 + a1 τ + a2 τ², x(0) = x0, ẋ(0) = v0, per scenario.
-
-    All arguments are arrays of shape (n,). x = p(τ) + u(τ) with the quadratic
-    particular solution p2 = a2/c, p1 = (a1 − 2 b p2)/c,
-    p0 = (a0 − b p1 − 2 m p2)/c, and the free response
-    u = e^{−στ}[(C + σ S) u0 + S u̇0], u̇ = e^{−στ}[−ω0² S u0 + (C − σ S) u̇0],
-    C = cos ω_d τ, S = sin(ω_d τ)/ω_d (cosh, sinh when overdamped).
-    """
-
-    def __init__(self, m, b, c, a0, a1, a2, x0, v0):
-        arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (m, b, c, a0, a1, a2, x0, v0)))
-        m, b, c, a0, a1, a2, x0, v0 = (a.ravel() for a in arrays)
-        self.m, self.b, self.c = m, b, c
-        self.a0, self.a1, self.a2 = a0, a1, a2
-        self.p2 = a2 / c
-        self.p1 = (a1 - 2.0 * b * self.p2) / c
-        self.p0 = (a0 - b * self.p1 - 2.0 * m * self.p2) / c
-        self.u0, self.ud0 = x0 - self.p0, v0 - self.p1
-        self.sigma = b / (2.0 * m)
-        self.w0sq = c / m
-        wd2 = self.w0sq - self.sigma**2
-        self.under = wd2 > 0
-        self.over = wd2 < 0
-        self.all_under = bool(self.under.all())
-        self.wd = np.sqrt(np.abs(wd2))
-        wd = np.where(self.wd > 0, self.wd, 1.0)
-        self.Bu = (self.sigma * self.u0 + self.ud0) / wd
-        self.Bv = -(self.w0sq * self.u0 + self.sigma * self.ud0) / wd
-        # underdamped: u = Re(Cu e^{λτ}), λ = −σ + iω_d, Cu = u0 − i Bu
-        self.lam = -self.sigma + 1j * self.wd
-        self.Cu = self.u0 - 1j * self.Bu
-
-    @property
-    def period(self):
-        """Undamped period 2π/ω0 [s] (not longer than the damped one)."""
-        return 2.0 * np.pi / np.sqrt(self.w0sq)
-
-    @property
-    def damped_period(self):
-        """2π/ω_d [s]; inf unless underdamped."""
-        return np.where(self.under, 2.0 * np.pi / np.where(self.wd > 0, self.wd, 1.0), np.inf)
-
-    def state(self, tau, sel=slice(None)):
-        """x, ẋ, ẍ at local times τ [s]; τ has shape (k,) or (k, K) for the scenarios ``sel``."""
-        tau = np.asarray(tau, dtype=float)
-        col = (lambda a: a[sel]) if tau.ndim == 1 else (lambda a: a[sel][:, None])
-        sigma, u0, ud0, wd = col(self.sigma), col(self.u0), col(self.ud0), col(self.wd)
-        if self.all_under:
-            decay = np.exp(-sigma * tau)
-            cs, sn = np.cos(wd * tau), np.sin(wd * tau)
-            u = decay * (u0 * cs + col(self.Bu) * sn)
-            ud = decay * (ud0 * cs + col(self.Bv) * sn)
-        else:
-            under, over = col(self.under), col(self.over)
-            w = np.where(wd > 0, wd, 1.0)
-            decay = np.exp(-sigma * tau)
-            ep = np.exp(np.where(over, (wd - sigma) * tau, 0.0))
-            em = np.exp(np.where(over, -(wd + sigma) * tau, 0.0))
-            EC = np.where(under, decay * np.cos(wd * tau), np.where(over, 0.5 * (ep + em), decay))
-            ES = np.where(under, decay * np.sin(wd * tau) / w,
-                          np.where(over, 0.5 * (ep - em) / w, tau * decay))
-            w0sq = col(self.w0sq)
-            u = (EC + sigma * ES) * u0 + ES * ud0
-            ud = -w0sq * ES * u0 + (EC - sigma * ES) * ud0
-        p0, p1, p2 = col(self.p0), col(self.p1), col(self.p2)
-        x = p0 + tau * (p1 + tau * p2) + u
-        xd = p1 + 2.0 * p2 * tau + ud
-        force = col(self.a0) + tau * (col(self.a1) + tau * col(self.a2))
-        xdd = (force - col(self.b) * xd - col(self.c) * x) / col(self.m)
-        return x, xd, xdd
-
-
+# -- closed form: outputs of the oscillators ------------------------------------------
 def _output(osc, alpha, beta, tau, sel):
     """y = α x + β ẋ and ẏ for the scenarios ``sel`` at τ (accurate; τ of shape (k,) or (k, K))."""
     tau = np.asarray(tau, dtype=float)
@@ -383,10 +313,10 @@ def _paper_lifting(P, t_end):
     after = T < t_end
     peaks = []
     for osc_a, alpha, beta, offset, make_b in (
-        (_Oscillator(m1, b1, c1, Q + F_din, 0.0, -F_din / T**2, q1st, 0.0), one, zero, 0.0,
-         lambda x, v: _Oscillator(m1, b1, c1, Q, 0.0, 0.0, x, v)),
-        (_Oscillator(m_r, b2, c_ue, kappa * F_din, 0.0, -kappa * F_din / T**2, 0.0, 0.0), c_ue, b2, Q,
-         lambda x, v: _Oscillator(m_r, b2, c_ue, 0.0, 0.0, 0.0, x, v)),
+        (Oscillator(m1, b1, c1, Q + F_din, 0.0, -F_din / T**2, q1st, 0.0), one, zero, 0.0,
+         lambda x, v: Oscillator(m1, b1, c1, Q, 0.0, 0.0, x, v)),
+        (Oscillator(m_r, b2, c_ue, kappa * F_din, 0.0, -kappa * F_din / T**2, 0.0, 0.0), c_ue, b2, Q,
+         lambda x, v: Oscillator(m_r, b2, c_ue, 0.0, 0.0, 0.0, x, v)),
     ):
         spacing = osc_a.period / _SAMPLES_PER_PERIOD
         t1, y1, low1 = _window_peaks(osc_a, alpha, beta, t_a, spacing)
@@ -410,8 +340,8 @@ def _paper_braking(P, t_end):
     q1st = W / c1
     kappa = m2 / (m2 + m3)
     m_r = m2 * m3 / (m2 + m3)
-    girder = _Oscillator(m1, b1, c1, F_k, 0.0, 0.0, q1st, 0.0)
-    rope = _Oscillator(m_r, b2, c_ue, kappa * (F_k - W), 0.0, 0.0, 0.0, 0.0)
+    girder = Oscillator(m1, b1, c1, F_k, 0.0, 0.0, q1st, 0.0)
+    rope = Oscillator(m_r, b2, c_ue, kappa * (F_k - W), 0.0, 0.0, 0.0, 0.0)
     # drum speed q̇3 = v − a t − q̇1 − κ q̇2 (third line of eq. 27 integrated)
     a = (F_k - W) / (m2 + m3)
     # energy bounds on the free responses: |u̇| <= sqrt(2 E0 / m)
@@ -471,9 +401,9 @@ def _paper_braking(P, t_end):
         x2, v2, _ = rope.state(ts, held)
         q3 = v[held] * ts - 0.5 * a[held] * ts**2 - (x1 - q1st[held]) - kappa[held] * x2
         x0 = np.stack([x1, x2, q3, v1, v2, np.zeros(len(held))], axis=1)
-        M, B, K, fg = _matrices(sub, "braking", "paper")
-        A, forcing = constrained_first_order(M, B, K, _coeffs(fg), [DRUM])
-        stages = [_Stage("held", _augment(A, forcing), locked=True)]
+        held_phase = crane_phases(SimpleNamespace(**sub), "braking", "paper")[1]
+        stages = _stages((held_phase,), len(held))
+        M = mass_matrix(sub["m1"], sub["m2"], sub["m3_braking"], "braking", "paper")
         prior = np.stack([q1_max[held], S_max[held]], axis=1)
         r = _run_batch(stages, x0, ts, np.full(len(held), float(t_end)), sub, M, prior)
         better = r["q1_max"] > q1_max[held]
@@ -489,9 +419,6 @@ def _v(osc, t, sel):
 
 
 # -- batched matrix exponentials ----------------------------------------------------
-_N3 = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 2.0, 0.0]])
-
-
 @dataclass
 class _Stage:
     """One phase for all scenarios: ẏ = G y, y = (x, 1, t, t²), t the time [s]."""
@@ -506,16 +433,6 @@ class _Stage:
     stop_drum: bool = False             # at the event q̇3 = 0 (the brake sticks)
     locked: bool | None = None          # last phase: drum locked/prescribed (True) or free (False)
     f: np.ndarray | None = None         # (n, 3, 3) generalized forces, columns 1, t, t² [N, N/s, N/s^2]
-
-
-def _augment(A, forcing):
-    """G = [[A, C], [0, N]] for a batch, (n, 9, 9)."""
-    n = A.shape[0]
-    G = np.zeros((n, 9, 9))
-    G[:, :6, :6] = A
-    G[:, :6, 6:] = forcing
-    G[:, 6:, 6:] = _N3
-    return G
 
 
 def _taylor_matrix(G, h):
@@ -571,96 +488,28 @@ def _slope_coeffs(c):
     return c[:, 1:] * np.arange(1, c.shape[1])[None, :]
 
 
-def _matrices(P, case, variant):
-    """M, B, K [kg, N s/m, N/m] (n, 3, 3) and f_g [N] (n, 3) for a batch."""
-    kin_case = "lifting" if case == "liftoff" else case
-    kin = np.array(KINEMATICS[(kin_case, variant)], dtype=float)
-    m3 = P["m3_braking"] if case == "braking" else P["m3_lifting"]
-    masses = np.stack([P["m1"], P["m2"], m3], axis=1)
-    M = np.einsum("ki,nk,kj->nij", kin, masses, kin)
-    n = len(m3)
-    B = np.zeros((n, 3, 3))
-    K = np.zeros((n, 3, 3))
-    B[:, 0, 0], B[:, 1, 1] = P["b1"], P["b2"]
-    K[:, 0, 0], K[:, 1, 1] = P["c1"], P["c_ue"]
-    W = P["m2"] * P["g"]
-    sign = -1.0 if case == "braking" else 1.0
-    fg = np.stack([W, np.zeros(n), -sign * W], axis=1)
-    return M, B, K, fg
-
-
-def _coeffs(fg, drum=None):
-    """Generalized forces (n, 3, 3), columns 1, t, t²: f_g plus the drum force.
-
-    ``drum``: (c0, c2) arrays, the drum force c0 + c2 t² [N].
-    """
-    f = np.zeros(fg.shape + (3,))
-    f[:, :, 0] = fg
-    if drum is not None:
-        f[:, 2, 0] += drum[0]
-        f[:, 2, 2] += drum[1]
-    return f
-
-
-def _stages(P, case, variant, drive):
-    """Stages, x0 [SI] and the time grid's anchor (T or None) of a batch."""
-    M, B, K, fg = _matrices(P, case, variant)
-    n = len(P["m2"])
-    W, Q, T = P["m2"] * P["g"], P["m2"] * P["g"], P["T"]
-
-    def stage(name, f, constraints=None, **kw):
-        A, forcing = constrained_first_order(M, B, K, f, constraints)
-        return _Stage(name, _augment(A, forcing), f=f, **kw)
-
-    x0 = np.zeros((n, 6))
-    drive_law = (Q + P["F_din"], -P["F_din"] / T**2)   # eq. (5), t from 0
-    if case == "lifting":
-        x0[:, 0] = W / P["c1"]
-        stages = [stage("start", _coeffs(fg, drive_law), t_switch=T, next_time=1),
-                  stage("steady", _coeffs(fg, (Q, 0.0)), locked=False)]
-        return stages, x0, T, M
-    if case == "braking":
-        x0[:, 0] = W / P["c1"]
-        x0[:, 5] = P["v_diz"]
-        drum = np.zeros((n, 6))
-        drum[:, 5] = 1.0
-        stages = [stage("braking", _coeffs(fg, (-P["F_k"], 0.0)), event=drum, next_event=1,
-                        event_name="drum_stop", stop_drum=True),
-                  stage("held", _coeffs(fg), [DRUM], locked=True)]
-        return stages, x0, None, M
-    lift = np.zeros((n, 6))
-    lift[:, 1], lift[:, 4] = -P["c_ue"], -P["b2"]        # event·x = m2 g − S
-    x0[:, 1] = -(W / P["c_ue"])
-    ev = dict(event=lift, event_name="liftoff")
-    if drive == "speed":
-        x0[:, 4] = x0[:, 5] = P["v_diz"]
-        stages = [stage("ground", _coeffs(fg), [GROUND, DRUM], next_event=1, **ev),
-                  stage("free", _coeffs(fg), [DRUM], locked=True)]
-        return stages, x0, None, M
-    stages = [stage("ground start", _coeffs(fg, drive_law), [GROUND], t_switch=T, next_time=1,
-                    next_event=2, **ev),
-              stage("ground", _coeffs(fg, (Q, 0.0)), [GROUND], next_event=3, **ev),
-              stage("free start", _coeffs(fg, drive_law), t_switch=T, next_time=3),
-              stage("free", _coeffs(fg, (Q, 0.0)), locked=False)]
-    return stages, x0, T, M
+def _stages(phases, n):
+    """The model's phases (:mod:`crane.physics.model`, :mod:`crane.physics.liftoff`) as stages
+    of a batch of n scenarios: their augmented matrices (:func:`crane.numerics.exact.augmented`)
+    and hand-overs, broadcast to the batch."""
+    stages = []
+    for ph in phases:
+        G = np.broadcast_to(augmented(ph.A, ph.forcing), (n, 9, 9))
+        stages.append(_Stage(
+            ph.name, G,
+            t_switch=None if ph.next_by_time is None else np.broadcast_to(np.asarray(ph.until, float), (n,)),
+            next_time=-1 if ph.next_by_time is None else ph.next_by_time,
+            event=None if ph.event is None else np.broadcast_to(ph.event, (n, 6)),
+            next_event=-1 if ph.next_by_event is None else ph.next_by_event,
+            event_name=ph.event_name, stop_drum=ph.stops_drum,
+            locked=(DRUM in ph.constraints) if ph.is_last else None,
+            f=np.broadcast_to(ph.generalized_force, (n, 3, 3))))
+    return stages
 
 
 def _first_root(c, width):
     """s in (0, width] where the event polynomial Σ c_j s^j falls through 0."""
     return _poly_root(c, width)
-
-
-def _power_apply(Phi, y, k):
-    """Φ^k y for a batch by binary powering; k (c,) non-negative integers."""
-    out, P, k = y.copy(), Phi.copy(), k.astype(np.int64).copy()
-    while True:
-        odd = np.flatnonzero(k & 1)
-        if len(odd):
-            out[odd] = np.einsum("kij,kj->ki", P[odd], out[odd])
-        k >>= 1
-        if not k.any():
-            return out
-        P = P @ P
 
 
 def _energy(x, M, c1, c_ue, q1_eq, q2_eq, V):
@@ -896,7 +745,7 @@ def _run_batch(stages, x0, t0, t_end, P, M, prior=None, t_anchor=None):
                 jump = ok & (k >= 4) & (a.t[cand] + k * a.h[cand] < a.tsw[cand])
                 if jump.any():
                     j_ = cand[jump]
-                    a.y[j_] = _power_apply(a.Phi[j_], a.y[j_], k[jump])
+                    a.y[j_] = power_apply(a.Phi[j_], a.y[j_], k[jump])
                     a.steps[j_] += k[jump]
                     a.t[j_] = np.minimum(a.t0[j_] + a.steps[j_] * a.h[j_], a.te[j_])
                     a.y[j_, 7], a.y[j_, 8] = a.t[j_], a.t[j_] ** 2
@@ -920,8 +769,18 @@ def _run_batch(stages, x0, t0, t_end, P, M, prior=None, t_anchor=None):
 
 
 def _batch(P, case, variant, drive, t_end):
-    stages, x0, anchor, M = _stages(P, case, variant, drive)
-    n = x0.shape[0]
+    p = SimpleNamespace(**P)
+    n = len(P["m2"])
+    if case == "liftoff":
+        phases, x0 = liftoff_phases(p, drive), liftoff_initial_state(p, drive)
+        M = mass_matrix(p.m1, p.m2, p.m3_lifting, "lifting", "rope-loaded")
+    else:
+        phases, x0 = crane_phases(p, case, variant), crane_initial_state(p, case)
+        M = mass_matrix(p.m1, p.m2, p.m3_lifting if case == "lifting" else p.m3_braking, case, variant)
+    stages = _stages(phases, n)
+    # the drive law switches at T: T must fall on the grid
+    anchor = P["T"] if any(ph.next_by_time is not None for ph in phases) else None
+    x0 = np.broadcast_to(x0, (n, 6)).copy()
     r = _run_batch(stages, x0, np.zeros(n), np.full(n, float(t_end)), P, M, t_anchor=anchor)
     if case == "braking":
         r["events"].setdefault("drum_stop", np.full(n, np.nan))

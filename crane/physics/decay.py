@@ -28,34 +28,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from crane.params.errors import CraneInputError, check_positive
-from crane.physics.formulas import girder_damping
+from crane.physics.formulas import decrement_from_damping_ratio, girder_damping  # noqa: F401 (decrement: part of this module's API)
+from crane.physics.oscillator import Oscillator
 
 
 # -- the exact relations between δ, ζ and b ---------------------------------------
-def decrement_from_damping_ratio(zeta):
-    """Logarithmic decrement a free decay shows, δ = 2πζ/√(1−ζ²) [-].
-
-    Parameters
-    ----------
-    zeta : float or array
-        Damping ratio, 0 <= ζ < 1 [-].
-
-    Returns
-    -------
-    delta : float or array
-        ln of the ratio of two successive peaks [-].
-
-    Examples
-    --------
-    >>> round(float(decrement_from_damping_ratio(0.5)), 4)
-    3.6276
-    """
-    zeta = np.asarray(zeta, dtype=float)
-    if np.any((zeta < 0) | (zeta >= 1)):
-        raise CraneInputError(f"damping ratio must be in [0, 1) for a decay with peaks, got {zeta}")
-    return 2.0 * np.pi * zeta / np.sqrt(1.0 - zeta**2)
-
-
 def damping_ratio_from_decrement(delta):
     """Exact damping ratio ζ = δ/√(4π² + δ²) [-] of a decay with decrement δ [-].
 
@@ -96,15 +73,6 @@ def damping_from_decrement(m, c, delta):
 
 
 # -- closed-form response of m x'' + b x' + c x = a0 + a1 t + a2 t^2 ---------------
-def _roots(m, b, c):
-    """The two roots of m s² + b s + c = 0 (complex), and whether they coincide."""
-    disc = complex(b * b - 4.0 * m * c)
-    root = np.sqrt(disc)
-    s1, s2 = (-b + root) / (2.0 * m), (-b - root) / (2.0 * m)
-    double = abs(root) <= 1e-9 * max(abs(b), np.sqrt(4.0 * m * c))
-    return s1, s2, double
-
-
 def oscillator_response(t, m, b, c, x0=0.0, v0=0.0, force=(0.0,)):
     """Closed-form solution of m ẍ + b ẋ + c x = a0 + a1 t + a2 t².
 
@@ -130,11 +98,8 @@ def oscillator_response(t, m, b, c, x0=0.0, v0=0.0, force=(0.0,)):
 
     Notes
     -----
-    Particular solution x_p = A + B t + C t² with c C = a2, c B + 2 b C = a1,
-    c A + b B + 2 m C = a0; the free part with the roots s1, s2 of
-    m s² + b s + c = 0 is C1 e^{s1 t} + C2 e^{s2 t} (complex for ζ < 1, its
-    real part is taken) or (C1 + C2 t) e^{s t} for critical damping. Valid
-    for any ζ >= 0.
+    :class:`crane.physics.oscillator.Oscillator` (a quadratic particular
+    solution plus the free damped response), valid for any ζ >= 0.
 
     Examples
     --------
@@ -145,29 +110,14 @@ def oscillator_response(t, m, b, c, x0=0.0, v0=0.0, force=(0.0,)):
     m = check_positive("m", m, "kg")
     b = check_positive("b", b, "N s/m", allow_zero=True)
     c = check_positive("c", c, "N/m")
-    a = np.zeros(3)
-    coeffs = np.asarray(force, dtype=float)
+    coeffs = np.asarray(force, dtype=float).ravel()
     if coeffs.size > 3:
         raise CraneInputError(f"force has at most three coefficients (a0, a1, a2), got {coeffs.size}")
+    a = np.zeros(3)
     a[: coeffs.size] = coeffs
-    C = a[2] / c
-    B = (a[1] - 2.0 * b * C) / c
-    A = (a[0] - b * B - 2.0 * m * C) / c
     t = np.asarray(t, dtype=float)
-    y0, w0 = x0 - A, v0 - B  # what the free part must supply at t = 0
-    s1, s2, double = _roots(m, b, c)
-    if double:
-        s = -b / (2.0 * m)
-        k = w0 - s * y0
-        e = np.exp(s * t)
-        xh, vh = (y0 + k * t) * e, (k + s * (y0 + k * t)) * e
-    else:
-        C1 = (w0 - s2 * y0) / (s1 - s2)
-        C2 = y0 - C1
-        e1, e2 = np.exp(s1 * t), np.exp(s2 * t)
-        xh = np.real(C1 * e1 + C2 * e2)
-        vh = np.real(C1 * s1 * e1 + C2 * s2 * e2)
-    return A + B * t + C * t**2 + xh, B + 2.0 * C * t + vh
+    x, v, _ = Oscillator(m, b, c, *a, x0, v0).state(t.ravel())
+    return x.reshape(t.shape), v.reshape(t.shape)
 
 
 def piecewise_response(t, m, b, c, x0, v0, pieces):

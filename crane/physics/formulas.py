@@ -263,18 +263,44 @@ def damping_ratio(b, m, c):
     return _pos("b", b, "N s/m", allow_zero=True) / (2.0 * np.sqrt(_pos("c", c, "N/m") * _pos("m", m, "kg")))
 
 
+def decrement_from_damping_ratio(zeta):
+    """Logarithmic decrement a free decay shows, δ = 2πζ/√(1−ζ²) [-].
+
+    Parameters
+    ----------
+    zeta : float or array
+        Damping ratio, 0 <= ζ < 1 [-].
+
+    Returns
+    -------
+    delta : float or array
+        ln of the ratio of two successive peaks [-]. Eq. (4) uses the light-damping
+        form δ ≈ 2πζ.
+
+    Examples
+    --------
+    >>> round(float(decrement_from_damping_ratio(0.5)), 4)
+    3.6276
+    """
+    zeta = np.asarray(zeta, dtype=float)
+    if np.any((zeta < 0) | (zeta >= 1)):
+        raise CraneInputError(f"damping ratio must be in [0, 1) for a decay with peaks, got {zeta}")
+    return 2.0 * np.pi * zeta / np.sqrt(1.0 - zeta**2)
+
+
 def log_decrement_exact(b, m, c):
     """Logarithmic decrement δ = 2πζ/√(1−ζ²) [-] measured on a free decay (ζ < 1).
 
     Two successive peaks of a damped oscillator with b [N s/m], m [kg],
-    c [N/m] have the ratio exp(δ). Eq. (4) uses δ ≈ 2πζ.
+    c [N/m] have the ratio exp(δ): :func:`decrement_from_damping_ratio` of
+    ζ = :func:`damping_ratio`.
     """
     zeta = damping_ratio(b, m, c)
     if np.any(zeta >= 1.0):
         raise CraneInputError(
             f"b must be below the critical damping 2*sqrt(c*m) (damping ratio < 1) for a decay with "
             f"peaks, got a damping ratio of {float(np.max(zeta)):.4g}")
-    return 2.0 * np.pi * zeta / np.sqrt(1.0 - zeta**2)
+    return decrement_from_damping_ratio(zeta)
 
 
 def drive_force(t, Q, F_din, T):

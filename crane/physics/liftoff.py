@@ -44,7 +44,7 @@ speed drive). For the force drive the drive law's switch at T splits the
 phases further (``ground start``/``free start`` before T).
 
 Constraints are imposed on M q̈ + B q̇ + K q = f by Lagrange multipliers
-(:func:`constrained_first_order`). The model assumes the rope stays taut
+(:func:`crane.physics.model.first_order`). The model assumes the rope stays taut
 (S >= 0) after lift-off, as the paper's linear rope does. The undamped
 rigid-girder estimate S_min = m2 g − v sqrt(c_ue m2) gives the sufficient
 condition v_diz < g sqrt(m2/c_ue) (0.196 m/s with Table 1). It is a
@@ -54,83 +54,16 @@ Table 1 the speed-driven rope stays taut up to 0.4196 m/s (the minimum rope
 force of the solver), about 2.1 times the bound. It does not model the load
 touching down again.
 """
-from functools import cached_property
 import math
 
 import numpy as np
 
 from crane.params.errors import CraneInputError
-from crane.physics.model import CraneModel, Phase, check_choice
+from crane.physics.model import (DRUM, GROUND, CraneModel, check_choice, damping_matrix, gravity_force,
+                                 mass_matrix, phase, stiffness_matrix)
+from crane.physics.oscillator import Oscillator
 
 DRIVES = ("speed", "force")
-
-
-def constrained_first_order(M, B, K, f_coeffs, constraints=None):
-    """ẋ = A x + b for M q̈ + B q̇ + K q = f + Gᵀλ with the constraint G q̈ = 0.
-
-    Parameters
-    ----------
-    M, B, K : ndarray, shape (..., 3, 3)
-        Mass [kg], damping [N s/m] and stiffness [N/m] matrices; leading
-        dimensions broadcast (a batch of scenarios).
-    f_coeffs : ndarray, shape (..., 3, m)
-        Polynomial coefficients (columns 1, τ, τ², ...) of the generalized
-        forces [N, N/s, N/s^2].
-    constraints : array_like, shape (r, 3), optional
-        Rows g with g·q̈ = 0: g·q̇ keeps its initial value (a load held by
-        the ground, g = (1, 1, −1); a drum at prescribed speed, g = (0, 0, 1)).
-        None: no constraint.
-
-    Returns
-    -------
-    A : ndarray, shape (..., 6, 6)
-        System matrix for x = [q, q̇] [1/s, 1/s^2].
-    forcing : ndarray, shape (..., 6, m)
-        Coefficients of b(τ) [m/s^2, m/s^3, m/s^4].
-
-    Notes
-    -----
-    With the multipliers λ, M q̈ = f − B q̇ − K q + Gᵀλ and G q̈ = 0 give
-
-    .. math:: \\ddot q = Z\\,(f - B\\dot q - K q), \\quad
-              Z = M^{-1} - M^{-1}G^T (G M^{-1} G^T)^{-1} G M^{-1},
-
-    (G Z = 0, so the constraint holds for all time when it holds at t = 0).
-    For G = (0, 0, 1) Z is the inverse of the free block padded with zeros,
-    so this equals :func:`crane.physics.model.first_order` with q3 locked, except
-    that q3 keeps moving at its (prescribed) speed.
-
-    Examples
-    --------
-    >>> from crane.params.parameters import CraneParameters
-    >>> m = CraneModel(CraneParameters.from_table1(), "lifting", "rope-loaded")
-    >>> A, b = constrained_first_order(m.mass_matrix, m.damping_matrix,
-    ...     m.stiffness_matrix, np.zeros((3, 1)), [[0.0, 0.0, 1.0]])
-    >>> round(float(A[5, 1]), 12)  # the drum's acceleration does not depend on q2
-    0.0
-    """
-    M, B, K = (np.asarray(a, dtype=float) for a in (M, B, K))
-    f_coeffs = np.asarray(f_coeffs, dtype=float)
-    Minv = np.linalg.inv(M)
-    Z = Minv
-    if constraints is not None and len(constraints):
-        G = np.asarray(constraints, dtype=float)
-        MG = Minv @ G.T                                   # (..., 3, r)
-        S = G @ MG                                        # (..., r, r)
-        Z = Minv - MG @ np.linalg.solve(S, np.swapaxes(MG, -1, -2))
-    lead = np.broadcast_shapes(Z.shape[:-2], K.shape[:-2], B.shape[:-2], f_coeffs.shape[:-2])
-    A = np.zeros(lead + (6, 6))
-    A[..., :3, 3:] = np.eye(3)
-    A[..., 3:, :3] = -Z @ K
-    A[..., 3:, 3:] = -Z @ B
-    forcing = np.zeros(lead + (6, f_coeffs.shape[-1]))
-    forcing[..., 3:, :] = Z @ f_coeffs
-    return A, forcing
-
-
-#: Constraint rows of the phases: the load held by the ground, the drum's speed prescribed.
-GROUND = (1.0, 1.0, -1.0)
-DRUM = (0.0, 0.0, 1.0)
 
 
 def liftoff_event(params):
@@ -142,8 +75,8 @@ def liftoff_event(params):
 
     Returns
     -------
-    ndarray, shape (6,)
-        [N/m, N/m, N/m, N s/m, N s/m, N s/m].
+    ndarray, shape (..., 6)
+        [N/m, N/m, N/m, N s/m, N s/m, N s/m]; arrays of c_ue, b2 give a batch.
 
     Notes
     -----
@@ -159,15 +92,67 @@ def liftoff_event(params):
     >>> round(float(e @ x), 6)                              # = m2 g: S = 0
     2452.5
     """
-    event = np.zeros(6)
-    event[1] = -params.c_ue
-    event[4] = -params.b2
+    c_ue, b2 = np.broadcast_arrays(np.asarray(params.c_ue, dtype=float), np.asarray(params.b2, dtype=float))
+    event = np.zeros(c_ue.shape + (6,))
+    event[..., 1] = -c_ue
+    event[..., 4] = -b2
     return event
 
 
-def _carry_over(x):
-    """State at lift-off: unchanged (the ground force has fallen to zero)."""
-    return np.array(x, dtype=float)
+def liftoff_phases(p, drive="speed"):
+    """The phases of a lift-off, for one parameter set or arrays of them.
+
+    Parameters
+    ----------
+    p : CraneParameters, or any object with its fields as attributes (floats or
+        arrays that broadcast: the sweeps' scenarios).
+    drive : {"speed", "force"}
+
+    Returns
+    -------
+    tuple of :class:`crane.physics.model.Phase`
+        Speed drive: ``ground`` (load held, q3 prescribed) until the event
+        ``"liftoff"``, then ``free`` (q3 prescribed). Force drive: ``ground
+        start`` (eq. 5 on the ground) hands over at T to ``ground`` (F_p = Q)
+        or, at a lift-off before T, to ``free start`` (eq. 5, load free),
+        which hands over at T to ``free`` (F_p = Q); ``ground`` ends with the
+        lift-off in ``free``. At lift-off the ground force is zero, so the
+        state carries over unchanged. The forcing is a polynomial in the time
+        of the run, so that ``free start`` continues eq. (5) wherever it begins.
+    """
+    check_choice("drive", drive, DRIVES)
+    M = mass_matrix(p.m1, p.m2, p.m3_lifting, "lifting", "rope-loaded")
+    B, K = damping_matrix(p.b1, p.b2), stiffness_matrix(p.c1, p.c_ue)
+    gravity = np.zeros(np.shape(np.asarray(p.m2 * p.g)) + (3, 3))
+    gravity[..., :, 0] = gravity_force(p.m2, p.g, "lifting")
+    event = dict(event=liftoff_event(p), event_name="liftoff")
+    if drive == "speed":
+        return (phase("ground", M, B, K, gravity, [GROUND, DRUM], next_by_event=1, **event),
+                phase("free", M, B, K, gravity, [DRUM]))
+    Q = p.m2 * p.g
+    drive_law, steady = gravity.copy(), gravity.copy()
+    drive_law[..., 2, 0] += Q + p.F_din        # eq. (5): Q + F_din (1 − t²/T²)
+    drive_law[..., 2, 2] -= p.F_din / p.T**2
+    steady[..., 2, 0] += Q
+    return (phase("ground start", M, B, K, drive_law, [GROUND], until=p.T, next_by_time=1,
+                  next_by_event=2, **event),
+            phase("ground", M, B, K, steady, [GROUND], next_by_event=3, **event),
+            phase("free start", M, B, K, drive_law, until=p.T, next_by_time=3),
+            phase("free", M, B, K, steady))
+
+
+def liftoff_initial_state(p, drive="speed"):
+    """x(0) = [0, −f_st, 0, 0, v0, v0] [m, m/s], v0 = v_diz (speed) or 0 (force); shape (..., 6).
+
+    Rope just taut (q2 = −f_st, S = b2 q̇2), girder undeflected by the load
+    (q1 = 0), load at rest on the ground (q̇1 + q̇2 − q̇3 = 0).
+    """
+    f_st = np.asarray(p.m2 * p.g / p.c_ue, dtype=float)
+    x = np.zeros(np.broadcast_shapes(f_st.shape, np.shape(p.v_diz)) + (6,))
+    x[..., 1] = -f_st
+    if drive == "speed":
+        x[..., 4] = x[..., 5] = p.v_diz
+    return x
 
 
 class LiftoffModel:
@@ -272,97 +257,12 @@ class LiftoffModel:
 
     # -- initial state and phases ----------------------------------------------
     def initial_state(self):
-        """x(0) = [0, −f_st, 0, 0, v0, v0], v0 = v_diz (speed) or 0 (force).
-
-        Rope just taut (q2 = −f_st, S = b2 q̇2), girder undeflected by the load
-        (q1 = 0), load at rest on the ground (q̇1 + q̇2 − q̇3 = 0).
-        """
-        p = self.params
-        v0 = p.v_diz if self.drive == "speed" else 0.0
-        return np.array([0.0, -p.f_st, 0.0, 0.0, v0, v0])
-
-    def _phase(self, name, f_coeffs, constraints, **kw):
-        A, forcing = constrained_first_order(self.mass_matrix, self.damping_matrix,
-                                             self.stiffness_matrix, f_coeffs, constraints)
-        return Phase(name, A, forcing, f_coeffs, **kw)
-
-    def _drive_coeffs(self, t_from=0.0):
-        """Generalized forces [N]: f_g plus the drive force on q3 from t_from on.
-
-        Columns 1, τ, τ² with τ = t − t_from: eq. (5) shifted,
-        F_p = Q + F_din (1 − (t_from + τ)²/T²).
-        """
-        p = self.params
-        c = np.zeros((3, 3))
-        c[:, 0] = self.gravity_force
-        if self.drive == "force":
-            c[2, 0] += p.Q + p.F_din * (1.0 - t_from**2 / p.T**2)
-            c[2, 1] -= 2.0 * p.F_din * t_from / p.T**2
-            c[2, 2] -= p.F_din / p.T**2
-        return c
-
-    def _steady_coeffs(self):
-        c = np.zeros((3, 3))
-        c[:, 0] = self.gravity_force
-        c[2, 0] += self.params.Q
-        return c
-
-    @cached_property
-    def liftoff_time_before_T(self):
-        """Force drive: the exact lift-off time [s] if it falls before T, else None.
-
-        The phase list must know in advance whether the drive law switches
-        before or after lift-off (the forcing of a phase is a polynomial in
-        its own time). The ground phase is solved exactly on [0, T]
-        (:func:`crane.numerics.exact.run_phase`, 1 ms samples and a root
-        refined to round-off). The solver that later runs the phases finds
-        the event itself; the two agree to that solver's accuracy.
-        """
-        if self.drive != "force":
-            return None
-        from crane.numerics.solvers import exact
-
-        p = self.params
-        ground = self._phase("ground start", self._drive_coeffs(), [GROUND],
-                             duration=p.T, event=liftoff_event(p), on_event=_carry_over,
-                             event_name="liftoff")
-        n = max(2, int(math.ceil(p.T / 1e-3)) + 1)
-        _, t_done, _, hit = exact.run_phase(ground, 0.0, self.initial_state(),
-                                            np.linspace(0.0, p.T, n), p.T)
-        return float(t_done) if hit else None
+        """x(0) (:func:`liftoff_initial_state`)."""
+        return liftoff_initial_state(self.params, self.drive)
 
     def phases(self):
-        """The phases of the motion, in order (tuple of :class:`crane.physics.model.Phase`).
-
-        Speed drive: ``ground`` (load held, q3 prescribed) until the event
-        ``"liftoff"``, then ``free`` (q3 prescribed). Force drive, lift-off
-        before T: ``ground start`` (eq. 5, event, at most T), ``free start``
-        (eq. 5 continued in the phase's own time, until T), ``free``
-        (F_p = Q). Lift-off after T: ``ground start`` (until T, no event),
-        ``ground`` (F_p = Q, event), ``free``. Which of the two lists applies
-        is decided by :attr:`liftoff_time_before_T`; a lift-off within a
-        solver's error of T itself may then be taken at T.
-        """
-        p = self.params
-        event = dict(event=liftoff_event(p), on_event=_carry_over, event_name="liftoff")
-        if self.drive == "speed":
-            coeffs = self._drive_coeffs()
-            return (
-                self._phase("ground", coeffs, [GROUND, DRUM], **event),
-                self._phase("free", coeffs, [DRUM]),
-            )
-        t_lo = self.liftoff_time_before_T
-        if t_lo is not None:
-            return (
-                self._phase("ground start", self._drive_coeffs(), [GROUND], duration=p.T, **event),
-                self._phase("free start", self._drive_coeffs(t_lo), None, duration=max(p.T - t_lo, 0.0)),
-                self._phase("free", self._steady_coeffs(), None),
-            )
-        return (
-            self._phase("ground start", self._drive_coeffs(), [GROUND], duration=p.T),
-            self._phase("ground", self._steady_coeffs(), [GROUND], **event),
-            self._phase("free", self._steady_coeffs(), None),
-        )
+        """The phases of the motion (:func:`liftoff_phases`)."""
+        return liftoff_phases(self.params, self.drive)
 
     # -- quantities from a solution -------------------------------------------
     def rope_force(self, q, qd):
@@ -441,23 +341,14 @@ def liftoff_time_static(params):
     return p.m2 * p.g * (1.0 / p.c_ue + 1.0 / p.c1) / p.v_diz
 
 
-def _oscillator(m, b, c):
-    """σ, ω0², and C(τ), S(τ) of m ü + b u̇ + c u = 0 (any damping)."""
-    sigma = b / (2.0 * m)
-    w0sq = c / m
-    wd2 = w0sq - sigma**2
-    return sigma, w0sq, wd2
+def _ground_girder(params):
+    """The girder on the ground, speed drive: m1 q̈1 + (b1 + b2) q̇1 + (c1 + c_ue) q1 = c_ue v t + b2 v.
 
-
-def _cs(wd2, tau):
-    """C = cos(ω_d τ), S = sin(ω_d τ)/ω_d, continued to ω_d² <= 0 (cosh, sinh)."""
-    if wd2 > 0:
-        w = math.sqrt(wd2)
-        return np.cos(w * tau), np.sin(w * tau) / w
-    if wd2 < 0:
-        w = math.sqrt(-wd2)
-        return np.cosh(w * tau), np.sinh(w * tau) / w
-    return np.ones_like(tau), tau
+    q1(0) = q̇1(0) = 0 (:func:`speed_drive_ground_rope_force`).
+    """
+    p = params
+    v = p.v_diz
+    return Oscillator(p.m1, p.b1 + p.b2, p.c1 + p.c_ue, p.b2 * v, p.c_ue * v, 0.0, 0.0, 0.0)
 
 
 def speed_drive_ground_rope_force(params, t):
@@ -501,18 +392,10 @@ def speed_drive_ground_rope_force(params, t):
     """
     p = params
     t = np.asarray(t, dtype=float)
-    v = p.v_diz
-    c, b = p.c1 + p.c_ue, p.b1 + p.b2
-    alpha = p.c_ue * v / c
-    beta = v * (p.b2 * p.c1 - p.b1 * p.c_ue) / c**2
-    sigma, w0sq, wd2 = _oscillator(p.m1, b, c)
-    C, S = _cs(wd2, t)
-    u0, v0 = -beta, -alpha
-    decay = np.exp(-sigma * t)
-    u = decay * ((C + sigma * S) * u0 + S * v0)
-    ud = decay * (-w0sq * S * u0 + (C - sigma * S) * v0)
-    q1, q1d = alpha * t + beta + u, alpha + ud
-    return p.c_ue * (v * t - q1) + p.b2 * (v - q1d)
+    q1, q1d, _ = _ground_girder(p).state(t.ravel())
+    t_flat = t.ravel()
+    S = p.c_ue * (p.v_diz * t_flat - q1) + p.b2 * (p.v_diz - q1d)
+    return S.reshape(t.shape)
 
 
 def liftoff_time_speed_drive(params):
@@ -637,19 +520,15 @@ def liftoff_time_bound(params, t=0.0):
     1.8058
     """
     p = params
-    v = p.v_diz
-    c, b = p.c1 + p.c_ue, p.b1 + p.b2
-    k = p.c1 * p.c_ue / c
-    alpha = p.c_ue * v / c
-    beta = v * (p.b2 * p.c1 - p.b1 * p.c_ue) / c**2
-    sigma, w0sq, wd2 = _oscillator(p.m1, b, c)
-    if wd2 <= 0:
+    osc = _ground_girder(p)
+    if not osc.all_under:
         return math.inf
-    wd = math.sqrt(wd2)
-    u0, v0 = -beta, -alpha
+    sigma, w0sq, wd = float(osc.sigma[0]), float(osc.w0sq[0]), float(osc.wd[0])
+    u0, v0 = float(osc.u0[0]), float(osc.ud0[0])     # the free response about q1 = α t + β
     R_u = math.hypot(u0, (v0 + sigma * u0) / wd)
     R_v = math.hypot(v0, (w0sq * u0 + sigma * v0) / wd)
-    return math.exp(-sigma * t) * (p.c_ue * R_u + p.b2 * R_v) / (k * v)
+    k = p.c1 * p.c_ue / (p.c1 + p.c_ue)
+    return math.exp(-sigma * t) * (p.c_ue * R_u + p.b2 * R_v) / (k * p.v_diz)
 
 
 def rope_factor_rigid_girder(params):
