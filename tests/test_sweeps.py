@@ -20,9 +20,10 @@ from crane.params.errors import CraneInputError
 from crane.physics.liftoff import LiftoffModel
 from crane.physics.model import CraneModel
 from crane.numerics.exact import augmented
+from crane.numerics.sweep_batch import taylor_matrix
 from crane.numerics.solvers import DEFAULT_T_END, solve
 from crane.numerics.sweeps import (
-    _taylor_matrix, sweep, sweep_speed_rope_length, sweep_T_load, sweep_tk_speed,
+    sweep, sweep_speed_rope_length, sweep_T_load, sweep_tk_speed,
 )
 
 DT = 2.5e-4
@@ -194,7 +195,7 @@ def test_taylor_exponential_matches_expm(table1):
         G = augmented(phase.A[None], phase.forcing[None])
         rho = np.abs(np.linalg.eigvals(phase.A)).max()
         h = np.array([0.4 / rho])
-        Phi = _taylor_matrix(G, h)[0]
+        Phi = taylor_matrix(G, h)[0]
         ref = expm(G[0] * h[0])
         assert np.abs(Phi - ref).max() <= 1e-13 * np.abs(ref).max()
 

@@ -1,1 +1,2 @@
-"""cli"""
+"""The command line, ``python -m crane`` (simulate, params, standards, figures, bench), the top
+layer."""

@@ -1,1 +1,2 @@
-"""figures"""
+"""Figures: Matplotlib plotting helpers, the report figures, the schematics of Figs. 1-4 and
+safe exports. No widgets."""
