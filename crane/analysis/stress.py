@@ -1,6 +1,7 @@
 """Girder stress from deflection, and the paper's stresses and dynamic coefficient."""
 import numpy as np
 
+from crane.numerics.solvers import solve
 from crane.params.errors import check_positive
 
 #: The paper's stresses [Pa] (Section 5 and the Conclusion).
@@ -59,8 +60,6 @@ def paper_stress_comparison(params, variant="paper", method="exact"):
         calibrated at 80.64 MPa [Pa], and the standards' 83.19 MPa with its
         3.07 % margin.
     """
-    from crane.numerics.solvers import solve
-
     lifting = solve(params, "lifting", variant=variant, method=method).summary
     braking = solve(params, "braking", variant=variant, method=method).summary
     sigma_k = float(stress(braking.q1_max_m, lifting.q1_max_m))

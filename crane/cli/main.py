@@ -12,6 +12,8 @@ import math
 import sys
 from pathlib import Path
 
+from crane.figures.exports import safe_path
+from crane.numerics.solvers import solve
 from crane.params.errors import CraneInputError
 from crane.params.parameters import FIELDS, CraneParameters
 
@@ -165,9 +167,6 @@ def _print_summary(data):
 
 
 def _simulate(args):
-    from crane.figures.exports import safe_path
-    from crane.numerics.solvers import solve
-
     if args.case == "liftoff" and args.variant == "paper":
         raise CraneInputError("--variant paper does not apply to liftoff: lift-off is built on the "
                               "rope-loaded variant; allowed: rope-loaded or no --variant")

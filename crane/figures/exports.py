@@ -3,6 +3,7 @@ from pathlib import Path
 import re
 
 from crane.params.errors import CraneInputError
+from crane.params.parameters import FIELDS
 
 
 def safe_path(path, *, overwrite=False, option="path"):
@@ -77,8 +78,6 @@ def header_value(value):
 def header_line(name, value):
     """``# name = value unit``: the unit of a parameter field from
     :data:`crane.params.parameters.FIELDS` (none for other names)."""
-    from crane.params.parameters import FIELDS
-
     unit = FIELDS[name][1] if name in FIELDS and not isinstance(value, str) else ""
     return f"# {name} = {header_value(value)}" + (f" {unit}" if unit else "")
 

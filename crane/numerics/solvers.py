@@ -16,6 +16,7 @@ import math
 import numpy as np
 
 from crane.params.errors import CraneInputError, check_positive
+from crane.physics.liftoff import LiftoffModel
 from crane.physics.model import CraneModel, check_choice, drum_stop_estimate
 from crane.numerics.results import Result
 from crane.numerics import exact, rk4, scipy_ivp
@@ -143,8 +144,6 @@ def solve(params, case="lifting", *, variant="paper", method="exact", t_end=None
     1.473
     """
     if case == "liftoff":
-        from crane.physics.liftoff import LiftoffModel
-
         model = LiftoffModel(params, **options.pop("liftoff", {}))
     else:
         model = CraneModel(params, case, variant)
