@@ -155,11 +155,14 @@ def liftoff_initial_state(p, drive="speed"):
     return x
 
 
-class LiftoffModel:
+class LiftoffModel(CraneModel):
     """The load lifted off the ground, on the rope-loaded kinematics.
 
-    Runs with :func:`crane.numerics.solvers.run_model` (and ``solve(params,
-    "liftoff", liftoff={"drive": ...})``) like :class:`crane.physics.model.CraneModel`.
+    A :class:`crane.physics.model.CraneModel` of the rope-loaded lifting
+    equations (its matrices, rope force, energy) with the lift-off's own
+    initial state, phases and forces; runs with
+    :func:`crane.numerics.solvers.run_model` (and ``solve(params, "liftoff",
+    liftoff={"drive": ...})``).
 
     Parameters
     ----------
@@ -204,14 +207,12 @@ class LiftoffModel:
     0.03125
     """
 
-    case = "liftoff"
-    variant = "rope-loaded"
-
     def __init__(self, params, drive="speed"):
         check_choice("drive", drive, DRIVES)
-        self.params, self.drive = params, drive
-        self._base = CraneModel(params, "lifting", "rope-loaded")
-        self.mass_matrix = self._base.mass_matrix
+        for name, value in (("params", params), ("case", "liftoff"), ("variant", "rope-loaded"),
+                            ("drive", drive)):
+            object.__setattr__(self, name, value)   # a frozen CraneModel
+        object.__setattr__(self, "mass_matrix", mass_matrix(*self.masses, "lifting", "rope-loaded"))
         if drive == "speed" and params.b2 * params.v_diz >= params.m2 * params.g:
             raise CraneInputError(
                 f"drive 'speed': the rope's damping force at the velocity step, b2*v_diz = "
@@ -224,37 +225,6 @@ class LiftoffModel:
     def __repr__(self):
         return f"LiftoffModel(drive={self.drive!r})"
 
-    # -- the matrices of the rope-loaded lifting equations ----------------------
-    @property
-    def masses(self):
-        """(m1, m2, m3) [kg], m3 of lifting."""
-        return self._base.masses
-
-    @property
-    def kinematics(self):
-        """A_kin with v = A_kin q̇ (rope-loaded lifting) [-]."""
-        return self._base.kinematics
-
-    @property
-    def damping_matrix(self):
-        """B = diag(b1, b2, 0) [N s/m], eq. (22)."""
-        return self._base.damping_matrix
-
-    @property
-    def stiffness_matrix(self):
-        """K = diag(c1, c_ue, 0) [N/m], eq. (21)."""
-        return self._base.stiffness_matrix
-
-    @property
-    def gravity_force(self):
-        """f_g = [m2 g, 0, −m2 g] [N], eq. (20)."""
-        return self._base.gravity_force
-
-    @property
-    def sign(self):
-        """+1: q3 reels in."""
-        return 1.0
-
     # -- initial state and phases ----------------------------------------------
     def initial_state(self):
         """x(0) (:func:`liftoff_initial_state`)."""
@@ -265,10 +235,6 @@ class LiftoffModel:
         return liftoff_phases(self.params, self.drive)
 
     # -- quantities from a solution -------------------------------------------
-    def rope_force(self, q, qd):
-        """Rope force S = c_ue (q2 + f_st) + b2 q̇2 [N]."""
-        return self._base.rope_force(q, qd)
-
     def hoist_force(self, q, qd, qdd):
         """Drive force on the rope F = m3 q̈3 + S [N].
 
@@ -292,14 +258,6 @@ class LiftoffModel:
         """
         on_ground = np.array([name.startswith("ground") for name in phase_names])
         return np.where(on_ground, self.params.m2 * self.params.g - self.rope_force(q, qd), 0.0)
-
-    def energy(self, q, qd):
-        """Kinetic, potential [J]: ½ q̇ᵀMq̇ and E_p of eq. (21)."""
-        return self._base.energy(q, qd)
-
-    def dissipation_power(self, qd):
-        """2Φ = b1 q̇1² + b2 q̇2² [W], eq. (22)."""
-        return self._base.dissipation_power(qd)
 
     def load_height(self, q):
         """Height of the load above the ground y2 = q3 − q1 − q2 − f_st [m].
