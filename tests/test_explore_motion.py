@@ -1,4 +1,5 @@
-"""The helpers and explorers of notebooks 06 and 07 (``crane.notebook.motion``), under Agg."""
+"""What notebooks 06 and 07 compute (``crane.analysis.motion``, ``crane.numerics.rk4_stability``)
+and their explorers (``crane.notebook.motion``), under Agg."""
 import contextlib
 import io
 import itertools
@@ -9,54 +10,56 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from crane.notebook import motion as em
+from crane.analysis import motion as am
+from crane.notebook import motion as nm
 from crane.analysis.modes import natural_frequencies
 from crane.params.errors import CraneInputError
-from crane.physics.model import CraneModel
-from crane.numerics.solvers import solve
+from crane.numerics import rk4_stability as rs
+from crane.numerics.solvers import default_t_end, solve
+from crane.physics.model import CraneModel, drum_stop_estimate
 from crane.notebook.widgets import SLIDERS
 
 
 # -- RK4 stability and convergence -------------------------------------------------
 
 def test_real_axis_limit_is_the_known_value():
-    assert em.RK4_REAL_AXIS_LIMIT == pytest.approx(2.785293563405282, rel=1e-12)
-    assert abs(em.rk4_amplification(-em.RK4_REAL_AXIS_LIMIT)) == pytest.approx(1.0, abs=1e-12)
+    assert rs.RK4_REAL_AXIS_LIMIT == pytest.approx(2.785293563405282, rel=1e-12)
+    assert abs(rs.rk4_amplification(-rs.RK4_REAL_AXIS_LIMIT)) == pytest.approx(1.0, abs=1e-12)
 
 
 def test_ray_limit_on_the_axes_and_for_a_damped_mode():
-    assert em.ray_limit(-10.0) == pytest.approx(em.RK4_REAL_AXIS_LIMIT / 10, rel=1e-10)
-    assert em.ray_limit(2j) == pytest.approx(2 * math.sqrt(2) / 2, rel=1e-8)  # |R(iy)| = 1 at y = 2√2
-    assert em.ray_limit(0.0) == math.inf
+    assert rs.ray_limit(-10.0) == pytest.approx(rs.RK4_REAL_AXIS_LIMIT / 10, rel=1e-10)
+    assert rs.ray_limit(2j) == pytest.approx(2 * math.sqrt(2) / 2, rel=1e-8)  # |R(iy)| = 1 at y = 2√2
+    assert rs.ray_limit(0.0) == math.inf
     lam = 158.745 * np.exp(1j * np.radians(120))  # ζ = 0.5
-    h = em.ray_limit(lam)
-    assert abs(em.rk4_amplification(0.999 * h * lam)) < 1 < abs(em.rk4_amplification(1.001 * h * lam))
-    assert h * abs(lam) < em.RK4_REAL_AXIS_LIMIT  # the real-axis bound is too optimistic here
+    h = rs.ray_limit(lam)
+    assert abs(rs.rk4_amplification(0.999 * h * lam)) < 1 < abs(rs.rk4_amplification(1.001 * h * lam))
+    assert h * abs(lam) < rs.RK4_REAL_AXIS_LIMIT  # the real-axis bound is too optimistic here
 
 
 def test_stiffest_mode_is_the_girder(table1):
     model = CraneModel(table1, "lifting")
-    mode = em.stiffest_mode(model)
+    mode = rs.stiffest_mode(model)
     # paper's model: m1 q̈1 + b1 q̇1 + c1 q1 = F_p, so |λ|² = c1/m1
     assert mode["omega_max"] ** 2 == pytest.approx(table1.c1 / table1.m1, rel=1e-10)
     assert mode["omega_max"] == pytest.approx(natural_frequencies(model).angular.max(), rel=1e-9)
     assert mode["h_limit"] == pytest.approx(16.51e-3, abs=0.01e-3)
     assert mode["h_real_axis"] == pytest.approx(2.7853 / mode["omega_max"], rel=1e-4)
     h = mode["h_limit"]
-    assert em.max_amplification(model, 0.99 * h) <= 1.0 + 1e-12 < em.max_amplification(model, 1.01 * h)
+    assert rs.max_amplification(model, 0.99 * h) <= 1.0 + 1e-12 < rs.max_amplification(model, 1.01 * h)
 
 
 def test_rk4_converges_with_order_four(table1):
-    h, err = em.convergence(table1, (0.2, 0.4, 0.8, 1.6))
-    assert em.observed_order(h, err) == pytest.approx(4.0, abs=0.15)
+    h, err = am.convergence(table1, (0.2, 0.4, 0.8, 1.6))
+    assert am.observed_order(h, err) == pytest.approx(4.0, abs=0.15)
     assert err[0] < 1e-11  # m, against a peak of 1.9e-3 m
 
 
 def test_rk4_blow_up_is_quiet_and_reported(table1):
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a RuntimeWarning would fail here
-        _, _, stable = em.rk4_versus_exact(table1, 10e-3)
-        rk4, _, error = em.rk4_versus_exact(table1, 20e-3, window=40.0)  # overflows
+        _, _, stable = am.rk4_versus_exact(table1, 10e-3)
+        rk4, _, error = am.rk4_versus_exact(table1, 20e-3, window=40.0)  # overflows
     assert stable < 1e-4
     assert error == math.inf
     assert np.isnan(rk4.x[0, -1])
@@ -67,44 +70,54 @@ def test_rk4_blow_up_is_quiet_and_reported(table1):
 @pytest.mark.parametrize("changes", [{}, {"t_k": 2.0}, {"load": 500.0, "speed": 0.3}, {"t_k": 0.4, "load": 50.0}])
 def test_drum_stop_estimate_matches_the_solution(table1, changes):
     p = table1.varied(**changes)
-    solved = solve(p, "braking", t_end=em.end_time(p, "braking")).summary.drum_stop_s
+    solved = solve(p, "braking", t_end=default_t_end(p, "braking")).summary.drum_stop_s
     assert solved is not None
-    assert solved == pytest.approx(em.drum_stop_estimate(p), rel=2e-3)
+    assert solved == pytest.approx(drum_stop_estimate(p), rel=2e-3)
 
 
 def test_drum_stops_at_t_k_times_the_mass_ratio(table1):
-    masses = em.braking_masses(table1)
+    masses = am.braking_masses(table1)
     assert masses["model"] == pytest.approx(3230.0)
     assert masses["brake_rule"] == pytest.approx(553.57, abs=0.01)
     for t_k in (0.5, 1.0, 3.0):
         p = table1.varied(t_k=t_k)
-        assert em.drum_stop_estimate(p) == pytest.approx(t_k * masses["model"] / masses["brake_rule"], rel=1e-12)
+        assert drum_stop_estimate(p) == pytest.approx(t_k * masses["model"] / masses["brake_rule"], rel=1e-12)
 
 
-def test_end_time_covers_the_slowest_stop(table1):
+def test_run_length_covers_the_slowest_stop(table1):
     p = table1.varied(t_k=5.0, load=25.0)
-    t_end = em.end_time(p, "braking")
-    assert t_end > em.drum_stop_estimate(p) + 1.5
-    assert em.end_time(table1.varied(T=4.0), "lifting") == pytest.approx(6.0)  # steps of 1.5 s
-    assert em.end_time(table1.varied(T=1.5), "lifting") == pytest.approx(3.0)
+    t_end = default_t_end(p, "braking")
+    assert t_end > drum_stop_estimate(p) + 1.5
+
+
+def test_lifting_runs_last_whole_steps_of_the_time_axis(table1):
+    with explorer(nm.LiftingExplorer) as ex:
+        assert ex.run_length(table1.varied(T=4.0)) == pytest.approx(6.0)  # steps of 1.5 s
+        assert ex.run_length(table1.varied(T=1.5)) == pytest.approx(3.0)
+        assert ex.run_length(table1.varied(T=2.0)) == pytest.approx(4.5)
+        quiet_set(ex, T=2.0)
+        assert ex.result.t[-1] == pytest.approx(4.5)
+    with explorer(nm.BrakingExplorer) as ex:
+        p = table1.varied(t_k=2.0)
+        assert ex.run_length(p) == default_t_end(p, "braking")
 
 
 def test_brake_that_cannot_stop(table1):
     weak = table1.with_values(F_k=0.9 * table1.m2 * table1.g)
-    assert em.drum_stop_estimate(weak) == math.inf
-    assert em.end_time(weak, "braking") == 8.0
+    assert drum_stop_estimate(weak) == math.inf
+    assert default_t_end(weak, "braking") == 8.0
 
 
 def test_stress_calibration(table1):
     lifting = solve(table1, "lifting").summary.q1_max_m
     braking = solve(table1, "braking").summary.q1_max_m
-    assert em.lifting_reference_peak() == pytest.approx(1.9113e-3, rel=1e-4)
-    assert em.girder_stress(lifting) == pytest.approx(80.64e6, rel=1e-12)
-    assert em.girder_stress(braking) == pytest.approx(56.76e6, rel=1e-3)
+    assert am.lifting_reference_peak() == pytest.approx(1.9113e-3, rel=1e-4)
+    assert am.girder_stress(lifting) == pytest.approx(80.64e6, rel=1e-12)
+    assert am.girder_stress(braking) == pytest.approx(56.76e6, rel=1e-3)
 
 
 def test_own_weight_offset_fits_both_paper_stresses():
-    s0, k = em.own_weight_offset(1.9113e-3, 1.3452e-3)
+    s0, k = am.own_weight_offset(1.9113e-3, 1.3452e-3)
     assert s0 + k * 1.9113e-3 == pytest.approx(80.64e6)
     assert s0 + k * 1.3452e-3 == pytest.approx(60.48e6)
     assert 12e6 < s0 < 13e6
@@ -128,7 +141,7 @@ def quiet_set(ex, **values):
 
 
 def test_lifting_explorer_physics(table1):
-    with explorer(em.LiftingExplorer) as ex:
+    with explorer(nm.LiftingExplorer) as ex:
         base_q1 = np.array(ex.q1_line.get_ydata())
         base_S = np.array(ex.S_line.get_ydata())
         assert np.max(base_q1) == pytest.approx(1.9113, abs=2e-3)  # mm, sampled
@@ -140,7 +153,7 @@ def test_lifting_explorer_physics(table1):
         assert f"{table1.c_ue * 1.5 / 2.0 * 1e-5:.3f} kN/cm" in ex.readout.value
 
         quiet_set(ex, rope_length=1.5, T=0.75)   # shorter start: higher peak
-        ref = solve(table1.varied(T=0.75), "lifting", t_end=em.end_time(table1, "lifting")).summary
+        ref = solve(table1.varied(T=0.75), "lifting", t_end=default_t_end(table1, "lifting")).summary
         assert np.max(ex.q1_line.get_ydata()) > np.max(base_q1) + 0.1
         assert f"{ref.q1_max_m * 1e3:.3f} mm" in ex.readout.value
 
@@ -161,11 +174,11 @@ def test_lifting_explorer_physics(table1):
 
 def test_unknown_slider_is_refused():
     with pytest.raises(CraneInputError, match="valid: T, rope_length, load, speed"):
-        em.LiftingExplorer(t_k=2.0)
+        nm.LiftingExplorer(t_k=2.0)
 
 
 def test_braking_explorer_marks_the_drum_stop(table1):
-    with explorer(em.BrakingExplorer) as ex:
+    with explorer(nm.BrakingExplorer) as ex:
         first = ex.stop_lines[0].get_xdata()[0]
         assert first == pytest.approx(solve(table1, "braking").summary.drum_stop_s, rel=1e-9)
         assert "1.421" in ex.readout.value and "56.76 MPa" in ex.readout.value
@@ -180,7 +193,7 @@ def test_braking_explorer_marks_the_drum_stop(table1):
 def test_rk4_explorer_stable_and_unstable():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        with explorer(em.RK4Explorer) as ex:
+        with explorer(nm.RK4Explorer) as ex:
             assert ex.stable and "stable" in ex.readout.value
             assert ex.error_m == pytest.approx(np.interp(1e-3, ex.steps, ex.errors), rel=1e-9)
             quiet_set(ex, dt=18.0)
@@ -201,7 +214,7 @@ def test_rk4_explorer_stable_and_unstable():
 ])
 def test_sticky_axes_never_clip_the_current_curves(cls, name, values):
     """The frame may stay while a slider moves (for blitting), but never cuts a curve."""
-    explorer = getattr(em, cls)()
+    explorer = getattr(nm, cls)()
     for value in values:
         explorer.set(**{name: value})
         for ax in explorer.fig.axes:
@@ -217,23 +230,23 @@ def test_sticky_axes_never_clip_the_current_curves(cls, name, values):
 
 # -- the floor under a lowering load (lifting height H) ------------------------------
 
-BOX = em.BRAKING_BOX
+BOX = am.BRAKING_BOX
 CORNERS = [dict(zip(BOX, corner)) for corner in
            itertools.product(*[(SLIDERS[n].min, SLIDERS[n].max) for n in BOX])]
 
 
 def _braking(p):
-    return solve(p, "braking", t_end=em.end_time(p, "braking"))
+    return solve(p, "braking", t_end=default_t_end(p, "braking"))
 
 
 def test_ground_clearance_table1_and_the_exact_height(table1):
-    c = em.ground_clearance(_braking(table1))
+    c = am.ground_clearance(_braking(table1))
     assert c["start_m"] == pytest.approx(table1.H - table1.l - table1.f_st - table1.q1_static, rel=1e-12)
     assert c["sink_m"] == pytest.approx(0.408, abs=1e-3) and c["lowest_m"] == pytest.approx(0.086, abs=1e-3)
-    assert em.ground_advice(_braking(table1)) == []
+    assert am.ground_advice(_braking(table1)) == []
     # H moves nothing but the floor: at H_needed the lowest point touches the ground
     long = table1.varied(t_k=2.0)
-    c = em.ground_clearance(_braking(long))
+    c = am.ground_clearance(_braking(long))
     assert c["lowest_m"] < 0
     at = _braking(long.with_values(H=c["H_needed_m"]))
     assert at.summary.load_height_min_m == pytest.approx(0.0, abs=1e-12)
@@ -241,8 +254,8 @@ def test_ground_clearance_table1_and_the_exact_height(table1):
 
 
 def test_braking_height_leaves_room_at_every_slider_extreme(table1):
-    H = em.braking_height(table1)
-    assert H == 13.5 and H % em.HEIGHT_ROUNDING_M == 0
+    H = am.braking_height(table1)
+    assert H == 13.5 and H % am.HEIGHT_ROUNDING_M == 0
     lowest = {tuple(c.values()): _braking(table1.varied(**c).with_values(H=H)).summary.load_height_min_m
               for c in CORNERS}
     assert len(lowest) == 16 and min(lowest.values()) >= 0, lowest
@@ -250,8 +263,8 @@ def test_braking_height_leaves_room_at_every_slider_extreme(table1):
     worst = min(lowest, key=lowest.get)
     assert worst == (5.0, 2.0, 25.0, 0.5)
     assert _braking(table1.varied(**dict(zip(BOX, worst))).with_values(H=H - 0.5)).summary.load_height_min_m < 0
-    assert em.braking_height(table1.with_values(H=14.0)) == 14.0  # never below the set's own H
-    assert em.braking_height(table1.with_values(H=1.6)) == 13.5   # a floor under the 2 m rope slider's reach
+    assert am.braking_height(table1.with_values(H=14.0)) == 14.0  # never below the set's own H
+    assert am.braking_height(table1.with_values(H=1.6)) == 13.5   # a floor under the 2 m rope slider's reach
 
 
 @pytest.mark.parametrize("changes", [
@@ -263,7 +276,7 @@ def test_braking_height_leaves_room_at_every_slider_extreme(table1):
 def test_each_advised_change_keeps_the_load_above_the_ground(table1, changes, H):
     p = table1.varied(**changes).with_values(H=H)
     run = _braking(p)
-    advice = em.ground_advice(run)
+    advice = am.ground_advice(run)
     if run.summary.load_height_min_m >= 0:
         assert advice == []
         return
@@ -283,7 +296,7 @@ def test_each_advised_change_keeps_the_load_above_the_ground(table1, changes, H)
 
 
 def test_braking_explorer_default_floor_at_every_slider_extreme(table1):
-    with explorer(em.BrakingExplorer) as ex:
+    with explorer(nm.BrakingExplorer) as ex:
         assert ex.sliders["H"].value == 13.5 and ex.result.params.H == 13.5
         assert "11.586 m" in ex.readout.value  # Table 1's run, 13.5 m floor
         for corner in CORNERS:
@@ -308,10 +321,10 @@ def test_braking_explorer_default_floor_at_every_slider_extreme(table1):
 def test_braking_explorer_height_is_validated():
     with pytest.raises(CraneInputError, match=r"H \(lifting height\) must be a finite number between 2 and 15 m, "
                                               r"got 1.0 m"):
-        em.BrakingExplorer(H=1.0)
+        nm.BrakingExplorer(H=1.0)
     with pytest.raises(CraneInputError, match="between 2 and 15 m"):
-        em.BrakingExplorer(H=float("nan"))
+        nm.BrakingExplorer(H=float("nan"))
     with pytest.raises(CraneInputError, match="valid: t_k, rope_length, load, speed, H"):
-        em.BrakingExplorer(T=1.0)
-    with explorer(em.BrakingExplorer, H=2.0) as ex:
+        nm.BrakingExplorer(T=1.0)
+    with explorer(nm.BrakingExplorer, H=2.0) as ex:
         assert ex.result.params.H == 2.0 and "0.086 m" in ex.readout.value

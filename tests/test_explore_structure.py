@@ -6,7 +6,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from crane.notebook import structure as X
+from crane.analysis import structure as X
+from crane.figures.structure import draw_shape_factors
+from crane.notebook import structure as NX
 from crane.physics import formulas
 from crane.analysis.modes import natural_frequencies
 from crane.physics.model import CraneModel
@@ -26,7 +28,7 @@ def test_shape_factors_are_the_squared_shape_integrals():
     assert np.trapezoid(static**2, xi) == pytest.approx(17 / 35, rel=1e-5)
     assert np.trapezoid(sine**2, xi) == pytest.approx(0.5, rel=1e-5)
     fig, (a, b) = plt.subplots(1, 2)
-    made = X.draw_shape_factors(a, b)
+    made = draw_shape_factors(a, b)
     labels = [t.get_text() for t in b.get_legend().get_texts()]
     assert any("0.4857" in s for s in labels) and any("0.5000" in s for s in labels)
     assert made and a.get_xlabel().endswith("[-]") and b.get_ylabel().startswith(r"$\varphi^2$")
@@ -89,7 +91,7 @@ def _numbers(html):
 
 
 def test_mass_explorer_heavier_trolley_lowers_the_frequency_by_the_root_of_the_mass_ratio(p):
-    ex = X.MassReductionExplorer()
+    ex = NX.MassReductionExplorer()
     assert ex.values["m1"] == pytest.approx(p.m1, rel=1e-5)        # default reproduces Table 1
     f0, m1_0 = ex.marker.get_ydata()[0], 0.493 * ex.sliders["m_nk"].value
     ex.set(m_kol=225.0)
@@ -107,7 +109,7 @@ def test_mass_explorer_heavier_trolley_lowers_the_frequency_by_the_root_of_the_m
 
 
 def test_mass_explorer_damping_rules(p):
-    ex = X.MassReductionExplorer()
+    ex = NX.MassReductionExplorer()
     ex.set(m_kol=300.0)
     psi_b1 = ex.values["psi"]
     ex.set(damping="delta")            # eq. (4) with Table 1's δ: ζ stays that of Table 1
@@ -121,7 +123,7 @@ def test_mass_explorer_damping_rules(p):
 
 
 def test_stiffness_explorer_physics(p):
-    ex = X.StiffnessExplorer()
+    ex = NX.StiffnessExplorer()
     assert ex.values["c1"] == pytest.approx(p.c1, rel=1e-12)
     assert ex.values["c_ue"] == pytest.approx(p.c_ue, rel=1e-12)
     f_girder, f_rope = ex.values["f_girder"], ex.values["f_rope"]
@@ -145,7 +147,7 @@ def test_stiffness_explorer_physics(p):
 
 def test_stiffness_export_writes_figures_and_table(tmp_path, monkeypatch):
     monkeypatch.setenv("CRANE_EXPORT_DIR", str(tmp_path))
-    ex = X.StiffnessExplorer()
+    ex = NX.StiffnessExplorer()
     ex.set(L=7.5)
     written = ex.export_bar.export()
     assert sorted(f.suffix for f in written) == [".csv", ".pdf", ".png", ".svg"]

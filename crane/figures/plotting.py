@@ -67,6 +67,34 @@ def autoscale(ax, margin=0.05):
     ax.set_ylim(lo - pad, hi + pad)
 
 
+def fit_y(ax, *arrays, margin=0.08, floor=None, sticky=True):
+    """Set y-limits to the range of the given arrays (NaN ignored) with a margin.
+
+    ``sticky``: keep the current limits while the data stays inside them and
+    fills at least 60 % of them, so that most slider moves keep the frame and
+    only the curves are redrawn (blitting).
+    """
+    values = [np.asarray(a, dtype=float).ravel() for a in arrays if np.size(a)]
+    values = np.concatenate(values) if values else np.array([0.0])
+    values = values[np.isfinite(values)]
+    lo, hi = (float(values.min()), float(values.max())) if values.size else (0.0, 1.0)
+    if floor is not None:
+        lo = min(lo, floor)
+    pad = (hi - lo) * margin or abs(hi) * margin or 1e-3
+    if sticky and getattr(ax, "_crane_fitted", False):
+        now_lo, now_hi = ax.get_ylim()
+        inside = now_lo <= lo - 0.3 * pad and hi + 0.3 * pad <= now_hi  # not touching the frame
+        if inside and (hi - lo) + 2 * pad >= 0.6 * (now_hi - now_lo):
+            return
+        # the curve left the frame: leave room on that side for the next steps of the drag,
+        # so that the axes do not jump at every step (and the frame can stay, see LiveFigure.use_blit)
+        ahead = 2.5 * pad
+        ax.set_ylim(lo - pad - (ahead if lo < now_lo else 0.0), hi + pad + (ahead if hi > now_hi else 0.0))
+        return
+    ax._crane_fitted = True
+    ax.set_ylim(lo - pad, hi + pad)
+
+
 def lecture_mode():
     """True on the lecture page: ``CRANE_LECTURE=1`` (``scripts/lecture.sh``) or a Voila kernel.
 

@@ -1,14 +1,6 @@
-"""Helpers and interactive figures of notebooks 03-05: damping, the equations of
-motion, and the drive and brake forces.
+"""Interactive figures of notebooks 03-05: damping, the equations of motion,
+and the drive and brake forces.
 
-Three parts:
-
-- Pure helpers (numpy, sympy; no plotting): what Table 1's forces do in the
-  model (the drum speed reached at T from the momentum balance, the forces
-  that would reach the speed v in T or stop the drum in t_k, the time the drum
-  really stops), the girder's dynamic factor against its damping, the rope's
-  damping ratio against rope length, the sympy mass matrix from the
-  kinematics and a LaTeX printer with dots for time derivatives.
 - :class:`DampingExplorer` (notebook 03): the girder's free decay with the
   peaks marked, the decrement measured on it and b1 recovered through eq. (4)
   and exactly.
@@ -18,443 +10,36 @@ Three parts:
 - :class:`ForcesExplorer` (notebook 05): drive and brake forces and the drum
   speed they produce, with sliders T, t_k and v.
 
+What they compute lives below: the momentum balance and the girder identity
+in :mod:`crane.analysis.forces`, the girder's ψ against its damping and the
+rope's damping ratio in :mod:`crane.analysis.damping`, the sympy mass matrix
+and the LaTeX printer in :mod:`crane.physics.derivation`, the drum stop in
+:func:`crane.physics.model.drum_stop_estimate`.
+
 Each figure is built once; a slider change re-solves and updates the artists
 in place (:class:`crane.notebook.widgets.LiveFigure`).
-
-References
-----------
-.. [1] The paper of this workbook, "Mathematical modelling of bridge crane
-   dynamics for the time of non-stationary regimes of working hoist mechanism".
-.. [2] Notebook 04 and ``crane/physics/derivation.py`` (misprints, the girder identity);
-   ``CraneParameters.varied`` (the slider rules).
 """
 import numpy as np
 
-from crane.physics.decay import (decrement_from_damping_ratio, free_decay, girder_response,
-                    measure_log_decrement)
-from crane.params.errors import CraneInputError
-from crane.physics.formulas import damping_ratio, drive_force, girder_damping, log_decrement
-from crane.params.parameters import CraneParameters
+from crane.analysis.damping import with_girder_damping
+from crane.analysis.forces import (brake_force_for_stop, drive_force_for_speed, drum_speed_at_T,
+                                   girder_equation_check, value_at)
 from crane.figures.plotting import live_figure
+from crane.numerics.solvers import solve
+from crane.params.parameters import CraneParameters
 from crane.params.units import KN, MM
-from crane.notebook.widgets import LiveFigure, SliderSpec, make_slider, readout_table
+from crane.physics.decay import decrement_from_damping_ratio, free_decay, measure_log_decrement
+from crane.physics.formulas import damping_ratio, drive_force, log_decrement
+from crane.physics.model import drum_stop_estimate
+from crane.notebook.widgets import SLIDERS, LiveFigure, SliderSpec, make_slider, readout_table
 
 
-# =============================================================================
-# What the forces do: momentum balance of the drum coordinate
-# =============================================================================
-def drive_impulse(params, t):
-    """Impulse of the excess drive force, ∫₀ᵗ (F_p − Q) dt' [N s].
-
-    With eq. (5) held at Q after T: F_din (t − t³/(3T²)) for t <= T and
-    (2/3) F_din T afterwards.
-
-    Parameters
-    ----------
-    params : CraneParameters
-    t : float or array
-        Time [s].
-
-    Examples
-    --------
-    >>> p = CraneParameters.from_table1()
-    >>> float(drive_impulse(p, 1.5)), float(drive_impulse(p, 9.0))
-    (1000.0, 1000.0)
-    """
-    p = params
-    t = np.minimum(np.asarray(t, dtype=float), p.T)
-    return p.F_din * (t - t**3 / (3.0 * p.T**2))
-
-
-def q3_momentum(result):
-    """Generalized momentum of the drum coordinate, p3 = ∂E_k/∂q̇3 [N s].
-
-    p3 = (M q̇)_3, the third row of the mass matrix times the velocities;
-    for the paper's lifting model p3 = (m2 + m3)(q̇3 − q̇1) − m2 q̇2. No
-    spring or damper acts on q3, so the third Lagrange equation (10) reads
-    dp3/dt = F_p − Q (lifting) or m2 g − F_k (lowering, while the brake
-    slips): p3 is the impulse of the net drive or brake force, exactly.
-
-    Parameters
-    ----------
-    result : Result
-        A solution of :func:`crane.numerics.solvers.solve`.
-
-    Returns
-    -------
-    p3 : ndarray
-        [N s] at ``result.t``.
-    """
-    return result.model.mass_matrix[2] @ result.qd
-
-
-def drum_speed_at_T(params):
-    """Drum speed [m/s] the drive of eq. (5) gives the paper's model, from the momentum balance.
-
-    Integrating the third line of (23) from 0 to T (see :func:`q3_momentum`):
-    (m2 + m3)(q̇3 − q̇1) − m2 q̇2 = ∫(F_p − Q) dt = (2/3) F_din T. The girder
-    and rope velocities q̇1, q̇2 are small, so
-
-    .. math:: \\dot q_3(T) \\approx \\frac{2}{3}\\,\\frac{F_{din} T}{m_2 + m_3}.
-
-    After T the drive holds F_p = Q, the momentum stays constant and, once
-    the girder and the rope have settled, the drum runs at exactly this
-    speed. At T itself q̇3 differs from it by q̇1 + m2 q̇2/(m2 + m3): 0.3 %
-    with Table 1, a few per cent for short T (the girder is still unloading).
-
-    With Table 1: (2/3)·1000 N·1.5 s / 4400 kg = 0.227 m/s, not the
-    hoisting speed v = 0.14 m/s: eq. (8) sizes F_din as a *mean* excess force
-    for an effective mass m2 + J_d = 10714 kg, while eq. (5) has the mean
-    (2/3) F_din and the model accelerates m2 + m3 = 4400 kg.
-
-    Examples
-    --------
-    >>> round(drum_speed_at_T(CraneParameters.from_table1()), 4)
-    0.2273
-    """
-    p = params
-    return float(2.0 / 3.0 * p.F_din * p.T / (p.m2 + p.m3_lifting))
-
-
-def drive_force_for_speed(params, v=None):
-    """F_din [N] with which eq. (5) brings the paper's model to the speed v in T.
-
-    .. math:: F_{din} = \\frac{3}{2}\\,\\frac{(m_2 + m_3)\\,v}{T}
-
-    (momentum balance, :func:`drum_speed_at_T`): the drum runs at v once the
-    start is over. Table 1: 616 N instead of its 1000 N.
-
-    Parameters
-    ----------
-    params : CraneParameters
-    v : float, optional
-        Target speed [m/s]; default the hoisting speed v_diz.
-
-    Examples
-    --------
-    >>> round(drive_force_for_speed(CraneParameters.from_table1()), 1)
-    616.0
-    """
-    p = params
-    v = p.v_diz if v is None else float(v)
-    return float(1.5 * (p.m2 + p.m3_lifting) * v / p.T)
-
-
-def brake_force_for_stop(params, v=None):
-    """Brake force F_k [N] that stops the lowering load from speed v in t_k.
-
-    Integrating the third line of (27) (accelerations) while the brake
-    slips: (m2 + m3)(q̇3 + q̇1) + m2 q̇2 changes by (m2 g − F_k) t. To take
-    q̇3 from v to 0 in t_k, with the small girder and rope velocities
-    neglected:
-
-    .. math:: F_k = m_2 g + \\frac{(m_2 + m_3)\\,v}{t_k}
-
-    Table 1 (m3 = 2980 kg for braking): 2904.7 N, where eq. (9)'s rule gives
-    2530 N.
-
-    Examples
-    --------
-    >>> round(brake_force_for_stop(CraneParameters.from_table1()), 1)
-    2904.7
-    """
-    p = params
-    v = p.v_diz if v is None else float(v)
-    return float(p.m2 * p.g + (p.m2 + p.m3_braking) * v / p.t_k)
-
-
-def drum_stop_time(params):
-    """Time [s] at which the brake force F_k stops the drum, from the momentum balance.
-
-    .. math:: t_{stop} \\approx \\frac{(m_2 + m_3)\\,v}{F_k - m_2 g}
-
-    (see :func:`brake_force_for_stop`). With the slider rule
-    F_k = m2 g + (v/t_k)(m2 + J_k) this is t_k (m2 + m3)/(m2 + J_k):
-    5.83 t_k with Table 1, whatever the speed.
-
-    Raises
-    ------
-    CraneInputError
-        If F_k <= m2 g: the brake cannot stop the load.
-
-    Examples
-    --------
-    >>> round(drum_stop_time(CraneParameters.from_table1()), 3)
-    5.835
-    """
-    p = params
-    excess = p.F_k - p.m2 * p.g
-    if excess <= 0:
-        raise CraneInputError(f"F_k = {p.F_k} N does not exceed the load weight m2 g = {p.m2 * p.g} N; "
-                              "the brake never stops the drum")
-    return float((p.m2 + p.m3_braking) * p.v_diz / excess)
-
-
-def drive_effective_mass(params):
-    """m2 + J_d [kg]: the mass eq. (8) accelerates to v in T, F_din T / v (slider rule)."""
-    return params.m2 + params.drive_inertia
-
-
-def brake_effective_mass(params):
-    """m2 + J_k [kg]: the mass eq. (9) stops from v in t_k, (F_k − m2 g) t_k / v (slider rule)."""
-    return params.m2 + params.brake_inertia
-
-
-def value_at(t, y, t0):
-    """Linear interpolation of a sampled series y(t) at t0 (the sample itself on the grid)."""
-    return float(np.interp(t0, t, y))
-
-
-# =============================================================================
-# Damping: the girder's ψ against its damping, the rope's damping ratio
-# =============================================================================
-def with_girder_damping(params, zeta, m1=None):
-    """A copy of the parameters whose girder has the damping ratio ζ [-] (and mass m1 [kg]).
-
-    b1 = 2ζ√(c1 m1) [N s/m].
-    """
-    m1 = params.m1 if m1 is None else float(m1)
-    return params.with_values(m1=m1, b1=2.0 * float(zeta) * np.sqrt(params.c1 * m1))
-
-
-def psi_versus_girder_damping(params, zetas, case="lifting", dt=1e-3):
-    """Girder dynamic factor ψ = q1,max / q1st for each girder damping ratio.
-
-    Parameters
-    ----------
-    params : CraneParameters
-    zetas : array
-        Girder damping ratios ζ = b1/(2√(c1 m1)) [-].
-    case : {"lifting", "braking"}
-    dt : float
-        Output step of the solver [s] (peaks are refined between samples).
-
-    Returns
-    -------
-    psi : ndarray
-        [-], from :func:`crane.numerics.solvers.solve` (exact method).
-    """
-    from crane.numerics.solvers import solve
-
-    return np.array([solve(with_girder_damping(params, z), case, dt=dt).summary.psi_girder
-                     for z in np.atleast_1d(zetas)])
-
-
-def psi_step_estimate(params, zeta, case="lifting"):
-    """ψ of the girder equation for a sudden force step, 1 + (ΔF/Q)(1 + e^{−δ/2}).
-
-    In the paper's model the girder obeys m1 q̈1 + b1 q̇1 + c1 q1 = F (model
-    notes). At t = 0 the force jumps from Q by ΔF = F_din (lifting) or
-    F_k − Q (lowering) and then changes slowly compared with the girder's
-    period, so the first peak, half a damped period later, overshoots the
-    new static deflection by the fraction e^{−δ/2} with the exact decrement
-    δ = 2πζ/√(1−ζ²).
-
-    Examples
-    --------
-    >>> p = CraneParameters.from_table1()
-    >>> round(float(psi_step_estimate(p, damping_ratio(p.b1, p.m1, p.c1))), 3)
-    1.473
-    """
-    p = params
-    step = p.F_din if case == "lifting" else p.F_k - p.Q
-    delta = decrement_from_damping_ratio(zeta)
-    return 1.0 + step / p.Q * (1.0 + np.exp(-delta / 2.0))
-
-
-def rope_damping_table(params, lengths, case="lifting"):
-    """Rope stiffness, damping and damping ratio of the rope mode against rope length (slider rule).
-
-    In the paper's model the rope mode is uncoupled from the girder (model
-    notes; notebook 02): the load m2 and the mechanism m3 swing against each
-    other on the rope, so the mode's mass is the reduced mass
-    m_r = m2 m3/(m2 + m3) of the case (m3 of Table 1 for acceleration or for
-    braking), and its damping ratio is
-
-    .. math:: \\zeta_2 = \\frac{b_2}{2\\sqrt{c_{ue}\\,m_r}}, \\qquad
-              m_r = \\frac{m_2 m_3}{m_2 + m_3}.
-
-    Table 1 (l = 1.5 m): ζ2 = 0.1545 lifting, 0.1562 braking. The load on a
-    fixed support (m3 → ∞, m_r → m2) would give b2/(2√(c_ue m2)) = 0.150:
-    column ``zeta2_fixed_support``. c_ue = E_u A_u / l (eq. 3) and b2 scales
-    like c_ue, so both ratios grow like 1/√l.
-
-    Parameters
-    ----------
-    params : CraneParameters
-    lengths : array
-        Rope lengths l [m].
-    case : {"lifting", "braking"}
-        Which m3 of Table 1 enters the reduced mass.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns ``l_m``, ``c_ue_kN_cm``, ``b2_kNs_cm``, ``m_r_kg`` (the rope
-        mode's reduced mass), ``zeta2`` [-] (the rope mode's damping ratio,
-        with m_r), ``zeta2_fixed_support`` [-] (with m2 alone),
-        ``delta2_exact`` (the decrement a free decay of the rope mode shows,
-        2πζ2/√(1−ζ2²)) and ``delta2_eq4`` (what eq. (4)'s form π b2/√(c_ue m_r)
-        assigns, 2πζ2).
-
-    Examples
-    --------
-    >>> p = CraneParameters.from_table1()
-    >>> df = rope_damping_table(p, [1.5])
-    >>> round(float(df.zeta2[0]), 4), round(float(df.zeta2_fixed_support[0]), 4)
-    (0.1545, 0.15)
-    >>> round(float(rope_damping_table(p, [1.5], case="braking").zeta2[0]), 4)
-    0.1562
-    """
-    import pandas as pd
-
-    from crane.physics.model import CASES, check_choice
-
-    check_choice("case", case, CASES)
-    rows = []
-    for l in np.atleast_1d(lengths):
-        q = params.varied(rope_length=float(l))
-        m3 = q.m3(case)
-        m_r = q.m2 * m3 / (q.m2 + m3)
-        zeta = float(damping_ratio(q.b2, m_r, q.c_ue))
-        rows.append({"l_m": float(l), "c_ue_kN_cm": q.c_ue / 1e5, "b2_kNs_cm": q.b2 / 1e5, "m_r_kg": m_r,
-                     "zeta2": zeta, "zeta2_fixed_support": float(damping_ratio(q.b2, q.m2, q.c_ue)),
-                     "delta2_exact": float(decrement_from_damping_ratio(zeta)),
-                     "delta2_eq4": float(log_decrement(q.b2, m_r, q.c_ue))})
-    return pd.DataFrame(rows)
-
-
-# =============================================================================
-# Equations of motion: sympy helpers for notebook 04
-# =============================================================================
-def symbolic_mass_matrix(case="lifting", variant="paper"):
-    """Kinematic matrix A (v = A q̇) and mass matrix Aᵀ diag(m1, m2, m3) A, in sympy.
-
-    E_k = ½ Σ m_i v_i² (eq. 11) = ½ q̇ᵀ (Aᵀ diag(m) A) q̇, so the mass matrix
-    follows from the velocities alone (eq. 12 for lifting).
-
-    Returns
-    -------
-    (A, M) : tuple of sympy.Matrix
-    """
-    import sympy as sp
-
-    from crane.physics import derivation as d
-    from crane.physics.model import KINEMATICS, check_choice, CASES, VARIANTS
-
-    check_choice("case", case, CASES)
-    check_choice("variant", variant, VARIANTS)
-    A = sp.Matrix(KINEMATICS[(case, variant)])
-    return A, A.T * sp.diag(d.m1, d.m2, d.m3) * A
-
-
-def dotted(expr):
-    """Replace q_i(t) and its time derivatives by symbols q_i, q̇_i, q̈_i (for display)."""
-    import sympy as sp
-
-    from crane.physics import derivation as d
-
-    subs = {}
-    for i in range(3):
-        subs[d.qdd[i]] = sp.Symbol(rf"\ddot{{q}}_{{{i + 1}}}")
-        subs[d.qd[i]] = sp.Symbol(rf"\dot{{q}}_{{{i + 1}}}")
-    for i in range(3):
-        subs[d.q[i]] = sp.Symbol(f"q_{{{i + 1}}}")
-    # second derivatives first, so that q̇ is not replaced inside q̈
-    out = expr
-    for old in list(d.qdd) + list(d.qd) + list(d.q):
-        out = out.subs(old, subs[old]) if hasattr(out, "subs") else out
-    return out
-
-
-def latex_of(expr, rhs=None, collect=None):
-    """LaTeX of a sympy expression with dots for time derivatives; ``expr = rhs`` if given.
-
-    Parameters
-    ----------
-    expr : sympy expression
-    rhs : sympy expression or number, optional
-        Right side; ``"expr = rhs"`` is returned.
-    collect : sequence, optional
-        Terms to collect by (e.g. ``derivation.qdd``: one coefficient per
-        acceleration, as the paper prints its equations).
-
-    Examples
-    --------
-    >>> from crane.physics import derivation as d
-    >>> latex_of(d.m1 * d.qd[0] ** 2)
-    '\\\\dot{q}_{1}^{2} m_{1}'
-    """
-    import sympy as sp
-
-    out = dotted(sp.expand(expr) if collect is not None else expr)
-    if collect is not None:
-        out = sp.collect(out, [dotted(c) for c in collect])
-    text = sp.latex(out)
-    if rhs is not None:
-        text += " = " + sp.latex(dotted(rhs))
-    return text
-
-
-def kinetic_energy_latex(E_k):
-    """E_k as the paper prints (13) and (25): ½[...] with one coefficient per product of velocities."""
-    from crane.physics import derivation as d
-
-    a, b, c = d.qd
-    products = [a * a, b * b, c * c, a * b, a * c, b * c]
-    return r"E_k = \frac{1}{2}\left[" + latex_of(2 * E_k, collect=products) + r"\right]"
-
-
-# =============================================================================
-# Girder identity: the three-mass model against the girder equation alone
-# =============================================================================
-def girder_equation_check(params, variant="paper", case="lifting", t_end=2.0, dt=5e-4):
-    """q1 of the three-mass model beside q1 of the girder equation alone.
-
-    Parameters
-    ----------
-    params : CraneParameters
-    variant : {"paper", "rope-loaded"}
-    case : {"lifting", "braking"}
-        For braking the girder equation with F_k holds while the brake
-        slips; keep ``t_end`` below the drum stop (5.83 s with Table 1).
-    t_end, dt : float
-        Length and step of the run [s].
-
-    Returns
-    -------
-    dict
-        ``result`` (the three-mass Result), ``t`` [s], ``q1_model`` and
-        ``q1_girder`` [m] (:func:`crane.physics.decay.girder_response`),
-        ``max_diff`` [m], and the residuals [N] of m1 q̈1 + b1 q̇1 + c1 q1
-        against the hoist force (``residual_F``) and against the rope tension
-        S (``residual_S``), each as its largest magnitude.
-    """
-    from crane.numerics.solvers import solve
-
-    result = solve(params, case, variant=variant, t_end=t_end, dt=dt)
-    p = params
-    q1_girder = girder_response(p, result.t, case)
-    lhs = p.m1 * result.qdd[0] + p.b1 * result.qd[0] + p.c1 * result.x[0]
-    return {
-        "result": result, "t": result.t, "q1_model": result.x[0], "q1_girder": q1_girder,
-        "max_diff": float(np.max(np.abs(result.x[0] - q1_girder))),
-        "residual_F": float(np.max(np.abs(lhs - result.hoist_force))),
-        "residual_S": float(np.max(np.abs(lhs - result.rope_force))),
-    }
-
-
-# =============================================================================
-# Interactive figures
-# =============================================================================
 class _SpecSliders(LiveFigure):
     """LiveFigure whose file names take the units from this explorer's own slider specs."""
 
     specs = {}
 
     def slider_values(self):
-        from crane.notebook.widgets import SLIDERS
-
         out = {}
         for name, slider in self.sliders.items():
             spec = self.specs.get(name) or SLIDERS.get(name)
@@ -557,8 +142,6 @@ class DampingExplorer(_SpecSliders):
         self.b1_true, self.b1_eq4, self.b1_exact = b1, meas.b_eq4(m1, c1), meas.b_exact(m1, c1)
         self.delta_exact = float(decrement_from_damping_ratio(zeta))
         self.delta_eq4 = float(log_decrement(b1, m1, c1))  # what eq. (4) assigns to b1: 2πζ
-        from crane.numerics.solvers import solve
-
         self.result = solve(with_girder_damping(self.params, zeta, m1), "lifting")
         self.psi_lifting = self.result.summary.psi_girder
         envelope = self.x0 * np.exp(-zeta * np.sqrt(c1 / m1) * self.t) / np.sqrt(1.0 - zeta**2) * MM
@@ -619,7 +202,7 @@ class GirderIdentityExplorer(LiveFigure):
         ``"paper"``, ``"girder"``, ``"rope"`` (top), ``"diff_paper"``,
         ``"diff_rope"`` (bottom).
     checks : dict
-        ``"paper"`` and ``"rope-loaded"``: the dicts of :func:`girder_equation_check`.
+        ``"paper"`` and ``"rope-loaded"``: the dicts of :func:`crane.analysis.forces.girder_equation_check`.
     """
 
     case = "lifting"
@@ -703,10 +286,10 @@ class ForcesExplorer(LiveFigure):
     F_k = m2 g + (v/t_k)(m2 + J_k)). Left column lifting, right column
     lowering; top the force on the rope [kN], bottom the drum speed q̇3 [m/s]
     from the paper's model (exact solver). Marked: the momentum-balance
-    speed at T (:func:`drum_speed_at_T`), the target speed v, the forces that
-    would reach v in T or stop the drum in t_k (:func:`drive_force_for_speed`,
-    :func:`brake_force_for_stop`) and the drum stop (simulated and from
-    :func:`drum_stop_time`).
+    speed at T (:func:`crane.analysis.forces.drum_speed_at_T`), the target speed v, the forces that
+    would reach v in T or stop the drum in t_k (:func:`~crane.analysis.forces.drive_force_for_speed`,
+    :func:`~crane.analysis.forces.brake_force_for_stop`) and the drum stop (simulated and from
+    :func:`crane.physics.model.drum_stop_estimate`).
 
     Attributes
     ----------
@@ -772,10 +355,8 @@ class ForcesExplorer(LiveFigure):
         return self.params.varied(T=s["T"].value, t_k=s["t_k"].value, speed=s["speed"].value)
 
     def update(self):
-        from crane.numerics.solvers import solve
-
         p = self.current_params()
-        stop_pred = drum_stop_time(p)
+        stop_pred = drum_stop_estimate(p)
         t_lift = max(3.0, 2.0 * p.T)
         t_brake = max(8.0, 1.15 * stop_pred, 1.5 * p.t_k)
         lift = solve(p, "lifting", t_end=t_lift, dt=self.dt)

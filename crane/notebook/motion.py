@@ -7,31 +7,39 @@
   model and the rope-loaded extension.
 - :class:`BrakingExplorer`: eqs. (27)-(28), q1(t) (the paper's Fig. 6), the
   drum stop and the brake holding it; sliders t_k, rope length, load, speed
-  and the lifting height H (the floor under the load: :func:`braking_height`,
-  :func:`ground_clearance`, :func:`ground_advice`).
+  and the lifting height H (the floor under the load:
+  :func:`crane.analysis.motion.braking_height`,
+  :func:`~crane.analysis.motion.ground_clearance`,
+  :func:`~crane.analysis.motion.ground_advice`).
 - :class:`RK4Explorer`: the paper's classical Runge-Kutta method with a fixed
   step h beside the exact solution; its convergence (order 4) and, past the
   stability limit of the stiffest mode, its blow-up.
 
-The physics helpers (stability limit, drum-stop estimate, stress calibration,
-the floor under a lowering load) are plain functions without matplotlib, tested in ``tests/test_explore_motion.py``.
-Each explorer builds its figure once; a slider change re-solves (exact solver,
-about 1-2 ms) and moves the artists with ``set_data``.
+What the explorers compute lives below: the stability limit in
+:mod:`crane.numerics.rk4_stability`, the RK4 comparison, the stress
+calibration and the floor under a lowering load in :mod:`crane.analysis.motion`
+(tested in ``tests/test_explore_motion.py``), the drum-stop estimate in
+:mod:`crane.physics.model`. Each explorer builds its figure once; a slider
+change re-solves (exact solver, about 1-2 ms) and moves the artists with
+``set_data``.
 """
-from functools import lru_cache
-import itertools
 import math
 
+from matplotlib.ticker import MaxNLocator
 import numpy as np
-from scipy.optimize import brentq
 
-from crane.analysis.stress import SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER, stress
-from crane.params.errors import CraneInputError, check_in_range
-from crane.physics.model import CraneModel, check_choice, drum_stop_estimate  # noqa: F401 (used by the notebooks)
-from crane.params.parameters import CraneParameters
+from crane.analysis.motion import (RK4_STEPS_MS, RK4_WINDOW_S, braking_height, braking_masses, convergence,
+                                   girder_stress, ground_advice, ground_clearance, lifting_reference_peak,
+                                   rk4_versus_exact)
+from crane.analysis.stress import SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER
+from crane.figures.plotting import fit_y, label, live_figure, screen
+from crane.figures.report import ZOOM_S
+from crane.numerics.rk4_stability import max_amplification, stiffest_mode
 from crane.numerics.solvers import default_t_end, solve
+from crane.params.errors import CraneInputError, check_in_range
+from crane.params.parameters import CraneParameters
 from crane.params.units import KN, MM, MPA
-from crane.figures.plotting import label, live_figure, screen
+from crane.physics.model import CraneModel, check_choice, drum_stop_estimate
 from crane.notebook.widgets import SLIDERS, LiveFigure, make_slider, readout_table
 
 #: The paper's model and the extension, as shown on the toggle.
@@ -39,393 +47,6 @@ VARIANT_LABELS = {
     "paper": "paper's model, eqs. (23)/(27)",
     "rope-loaded": "rope-loaded (extension, not the paper)",
 }
-
-#: Length of the zoom on the start of the motion [s]: the peak comes at ~0.02 s.
-ZOOM_S = 0.25
-
-#: RK4 comparison window [s]: short, so that a step of 0.1 ms stays under ~60 ms.
-RK4_WINDOW_S = 0.3
-
-#: Step sizes [ms] of the precomputed convergence curve (multiples of the
-#: slider's 0.1 ms step, denser near the stability limit).
-RK4_STEPS_MS = (0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0,
-                10.0, 11.0, 12.0, 13.0, 14.0, 15.0, 15.5, 16.0, 16.5, 17.0, 17.5, 18.0, 18.5,
-                19.0, 19.5, 20.0)
-
-
-# -- physics helpers (no plotting) -------------------------------------------------
-
-def rk4_amplification(z):
-    """Amplification factor of one classical RK4 step for ẋ = λx, z = hλ [-].
-
-    Notes
-    -----
-    :math:`R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24`; the method is stable for a
-    mode while :math:`|R(h\\lambda)| \\le 1`.
-
-    Examples
-    --------
-    >>> bool(abs(rk4_amplification(-2.785293563405282)) <= 1.0 + 1e-12)
-    True
-    """
-    z = np.asarray(z, dtype=complex)
-    return 1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24
-
-
-def _real_axis_limit():
-    """Root x of |R(-x)| = 1 beyond 0: RK4's stability interval on the negative real axis."""
-    return brentq(lambda x: abs(rk4_amplification(-x)) - 1.0, 2.0, 3.0, xtol=1e-14)
-
-
-#: RK4 is stable for a real eigenvalue λ < 0 while h|λ| <= 2.7853.
-RK4_REAL_AXIS_LIMIT = _real_axis_limit()
-
-
-def ray_limit(lam):
-    """Largest h [s] with |R(hλ)| <= 1 for one eigenvalue λ [1/s] (``inf`` for λ = 0).
-
-    Along the ray h·λ the first crossing of |R| = 1 is found by a scan and
-    :func:`scipy.optimize.brentq`. For a real λ < 0 this is 2.785/|λ|; for a
-    damped oscillation (ζ ≈ 0.5, λ at 120° from the positive real axis) it is
-    smaller, about 2.62/|λ|.
-
-    Examples
-    --------
-    >>> round(ray_limit(-1.0), 4)
-    2.7853
-    """
-    lam = complex(lam)
-    size = abs(lam)
-    if size == 0.0:
-        return math.inf
-    if lam.real > 0:  # an unstable mode of the ODE itself: no step is stable
-        return 0.0
-    hs = np.linspace(1e-9, 3.5, 3501) / size
-    excess = np.abs(rk4_amplification(hs * lam)) - 1.0
-    above = np.flatnonzero(excess > 1e-13)
-    # the first point may sit on |R| = 1 up to round-off (λ on the imaginary axis)
-    above = above[hs[above] * size > 1e-3]
-    if not len(above):
-        return math.inf
-    i = above[0]
-    return brentq(lambda h: abs(complex(rk4_amplification(h * lam))) - 1.0, hs[i - 1], hs[i], xtol=1e-15)
-
-
-def stiffest_mode(model):
-    """The eigenvalue of largest modulus of the phases' system matrices A.
-
-    Parameters
-    ----------
-    model : CraneModel
-
-    Returns
-    -------
-    dict
-        ``omega_max`` = max |λ| [rad/s], ``lam`` that λ [1/s], ``h_limit`` the
-        largest stable RK4 step over all eigenvalues of all phases [s] (exact,
-        :func:`ray_limit`), ``h_real_axis`` = 2.785/ω_max [s] (the bound for a
-        real eigenvalue; too optimistic for a damped oscillation),
-        ``frequency_hz`` = ω_max/2π [Hz].
-
-    Examples
-    --------
-    >>> from crane.params.parameters import CraneParameters
-    >>> m = stiffest_mode(CraneModel(CraneParameters.from_table1(), "lifting"))
-    >>> round(m["omega_max"], 1), round(m["h_limit"] * 1e3, 2), round(m["h_real_axis"] * 1e3, 2)
-    (158.7, 16.51, 17.55)
-    """
-    lams = np.concatenate([np.linalg.eigvals(phase.A) for phase in model.phases()])
-    k = int(np.argmax(np.abs(lams)))
-    omega_max = float(abs(lams[k]))
-    return {
-        "omega_max": omega_max, "lam": complex(lams[k]),
-        "h_limit": min(ray_limit(lam) for lam in lams),
-        "h_real_axis": RK4_REAL_AXIS_LIMIT / omega_max,
-        "frequency_hz": omega_max / (2 * math.pi),
-        "eigenvalues": lams,
-    }
-
-
-def max_amplification(model, h):
-    """max over the phases' eigenvalues of |R(hλ)| for an RK4 step h [s] [-]; > 1: unstable."""
-    lams = np.concatenate([np.linalg.eigvals(phase.A) for phase in model.phases()])
-    return float(np.max(np.abs(rk4_amplification(h * lams))))
-
-
-def rk4_versus_exact(params, h, case="lifting", variant="paper", window=RK4_WINDOW_S):
-    """RK4 with step h and the exact solution on the same grid 0, h, ..., ≈window.
-
-    Overflow in an unstable run is not an error here: it is silenced and the
-    samples from the first non-finite one on are returned as NaN.
-
-    Parameters
-    ----------
-    params : CraneParameters
-    h : float
-        RK4 step (= output step) [s].
-    case, variant : str
-    window : float
-        End of the comparison [s].
-
-    Returns
-    -------
-    (rk4, exact, error) : (Result, Result, float)
-        ``error`` = max |q1,RK4 − q1,exact| over the window [m] (``inf`` if
-        RK4 overflowed).
-    """
-    exact = solve(params, case, variant=variant, method="exact", t_end=window, dt=h)
-    with np.errstate(over="ignore", invalid="ignore"):
-        rk4 = solve(params, case, variant=variant, method="rk4", t_end=window, dt=h)
-        diff = np.abs(rk4.x[0] - exact.x[0])
-    if not np.all(np.isfinite(rk4.x)):
-        bad = np.flatnonzero(~np.all(np.isfinite(rk4.x), axis=0))[0]
-        rk4.x[:, bad:] = np.nan
-        return rk4, exact, math.inf
-    return rk4, exact, float(np.max(diff))
-
-
-def convergence(params, steps_ms=RK4_STEPS_MS, case="lifting", variant="paper", window=RK4_WINDOW_S):
-    """RK4's error max |Δq1| [m] for each step of ``steps_ms`` [ms]; returns (h [s], error [m])."""
-    h = np.asarray(steps_ms, dtype=float) * 1e-3
-    errors = np.array([rk4_versus_exact(params, hi, case, variant, window)[2] for hi in h])
-    return h, errors
-
-
-def observed_order(h, error):
-    """Slope of log(error) over log(h) by least squares [-] (4 for RK4)."""
-    return float(np.polyfit(np.log(h), np.log(error), 1)[0])
-
-
-@lru_cache(maxsize=None)
-def _reference_peak(params):
-    return solve(params, "lifting").summary.q1_max_m
-
-
-@lru_cache(maxsize=1)
-def _table1():
-    return CraneParameters.from_table1()
-
-
-def lifting_reference_peak(params=None):
-    """The Table-1 lifting peak q1,max [m] of the paper's model (1.911 mm).
-
-    It is where the stress scale is calibrated on the paper's σ_u = 80.64 MPa.
-    """
-    return _reference_peak(params or _table1())
-
-
-def girder_stress(q1_max, params_ref=None):
-    """Stress σ [Pa] at a peak deflection q1_max [m], calibrated on σ_u = 80.64 MPa.
-
-    σ = σ_u · q1_max / q1_max,ref with the Table-1 lifting peak as reference
-    (:func:`crane.analysis.stress.stress`). Stress per deflection is a property of the
-    girder, so one calibration serves every slider setting and both cases.
-    Like q1, σ is measured from the girder already deflected by its own weight.
-    """
-    return float(stress(q1_max, lifting_reference_peak(params_ref)))
-
-
-def braking_masses(params):
-    """Masses [kg] behind the drum stop: the model's m2 + m3 and eq. (9)'s m2 + J_k."""
-    return {"model": params.m2 + params.m3_braking, "brake_rule": params.m2 + params.brake_inertia}
-
-
-def own_weight_offset(q1_lifting, q1_braking, sigma_u=SIGMA_LIFTING_PAPER, sigma_k=SIGMA_BRAKING_PAPER):
-    """The constant stress σ0 [Pa] that would make σ = σ0 + k·q1 fit both of the paper's stresses.
-
-    A hypothesis, not a finding: the paper does not say whether its σ_u and
-    σ_k include a part that does not scale with the model's q1 (the crane's
-    own weight, model notes). Solving σ0 + k q1,l = σ_u, σ0 + k q1,b = σ_k
-    gives the σ0 and k [Pa/m] such an offset would need.
-
-    Returns
-    -------
-    (sigma0, k) : tuple of float
-        [Pa], [Pa/m]
-    """
-    k = (sigma_u - sigma_k) / (q1_lifting - q1_braking)
-    return sigma_u - k * q1_lifting, k
-
-
-def end_time(params, case):
-    """Length of the plotted run [s]: the start and its ring-down, or the drum stop and 2 s more."""
-    if case == "lifting":  # in steps of 1.5 s, so that most T moves keep the time axis
-        return max(3.0, 1.5 * math.ceil((params.T + 1.5) / 1.5 - 1e-9))
-    return default_t_end(params, case)
-
-
-# -- the floor under a lowering load --------------------------------------------
-
-#: The braking explorer's derived lifting height is rounded up to this step [m].
-HEIGHT_ROUNDING_M = 0.5
-
-#: Sliders the derived lifting height must leave room for (all their extremes).
-BRAKING_BOX = ("t_k", "rope_length", "load", "speed")
-
-
-def ground_clearance(result):
-    r"""How far a lowering run takes the load, and what keeps it above the ground.
-
-    The lifting height H (floor to the rope's upper end, eqs. 18-19) does not
-    enter the equations of motion (27); it only shifts the load height
-    :math:`y_2 = H - q_1 - (l + q_3) - q_2 - f_{st}`. The load starts at
-    :math:`y_2(0) = H - l - f_{st} - q_{1st}` and sinks by
-    :math:`d = y_2(0) - y_{2,min}`, nearly all of it the drum's travel
-    :math:`q_3 \approx v\,t_{stop}/2` up to the drum stop. With the slider
-    rule of eq. (9), :math:`t_{stop} = t_k (m_2 + m_3)/(m_2 + J_k)` does not
-    depend on v, so d grows in proportion to :math:`v\,t_k`.
-
-    Parameters
-    ----------
-    result : Result
-        A braking run.
-
-    Returns
-    -------
-    dict
-        ``lowest_m``: :math:`y_{2,min}` [m]; ``start_m``: :math:`y_2(0)` [m];
-        ``sink_m``: d [m]; ``H_needed_m``: :math:`H - y_{2,min}`, the
-        smallest lifting height for which this very run stays above the
-        ground [m] (exact, H moves nothing else); ``t_k_max_s`` and
-        ``speed_max_m_s``: the longest braking time [s] and highest speed
-        [m/s] that keep the load above the ground at this H, each alone,
-        from the proportionality :math:`d \propto v t_k`
-        (:math:`t_k\,y_2(0)/d`, an estimate; None if the load starts at or
-        below the ground); ``rope_max_m``: the longest rope for which it
-        stays above, :math:`l + y_{2,min}` [m] (a shorter rope also
-        stretches less; None if <= 0).
-
-    Examples
-    --------
-    >>> from crane.params.parameters import CraneParameters
-    >>> from crane.numerics.solvers import solve
-    >>> c = ground_clearance(solve(CraneParameters.from_table1().varied(t_k=2.0), "braking"))
-    >>> round(c["lowest_m"], 3), round(c["H_needed_m"], 3), round(c["t_k_max_s"], 2)
-    (-0.322, 2.322, 1.21)
-    """
-    p, s = result.params, result.summary
-    lowest = float(s.load_height_min_m)
-    start = p.H - p.l - p.f_st - p.q1_static
-    sink = start - lowest
-    can_scale = start > 0 and sink > 0
-    rope = p.l + lowest
-    return {
-        "lowest_m": lowest, "start_m": start, "sink_m": sink, "H_needed_m": p.H - lowest,
-        "t_k_max_s": p.t_k * start / sink if can_scale else None,
-        "speed_max_m_s": p.v_diz * start / sink if can_scale else None,
-        "rope_max_m": rope if rope > 0 else None,
-    }
-
-
-def _on_grid(value, spec, up):
-    """``value`` rounded up or down to a slider's grid (min + k*step)."""
-    k = (value - spec.min) / spec.step
-    k = math.ceil(k - 1e-9) if up else math.floor(k + 1e-9)
-    return round(spec.min + k * spec.step, 10)
-
-
-def ground_advice(result, specs=None):
-    """Slider settings, each alone, that keep the load of a braking run above the ground.
-
-    Parameters
-    ----------
-    result : Result
-        A braking run.
-    specs : dict of SliderSpec, optional
-        Slider ranges and steps (default :data:`crane.notebook.widgets.SLIDERS`).
-
-    Returns
-    -------
-    list of (str, float)
-        Empty if the load stays above the ground. Otherwise ``("H", value)``
-        first (:func:`ground_clearance`'s ``H_needed_m`` rounded up to the
-        slider's step; it may exceed the slider's range, so check), then
-        those of ``("t_k", ...)``, ``("speed", ...)``, ``("rope_length", ...)``
-        rounded down to their steps that lie within their sliders' ranges, in
-        screen units [m], [s], [m/s], [m].
-    """
-    specs = specs or SLIDERS
-    c = ground_clearance(result)
-    if c["lowest_m"] >= 0:
-        return []
-    advice = [("H", _on_grid(c["H_needed_m"], specs["H"], up=True))]
-    for name, key in (("t_k", "t_k_max_s"), ("speed", "speed_max_m_s"), ("rope_length", "rope_max_m")):
-        if c[key] is None:
-            continue
-        value = _on_grid(c[key], specs[name], up=False)
-        if value >= specs[name].min:
-            advice.append((name, value))
-    return advice
-
-
-@lru_cache(maxsize=None)
-def _braking_height(params, dt):
-    specs = [SLIDERS[name] for name in BRAKING_BOX]
-    # H only shifts y2 (H - y2,min does not depend on it): any H that takes the longest rope will do
-    params = params.with_values(H=max(params.H, SLIDERS["rope_length"].max))
-    needed = 0.0
-    for corner in itertools.product(*[(spec.min, spec.max) for spec in specs]):
-        p = params.varied(**dict(zip(BRAKING_BOX, corner)))
-        run = solve(p, "braking", method="exact", t_end=end_time(p, "braking"), dt=dt)
-        needed = max(needed, ground_clearance(run)["H_needed_m"])
-    return needed
-
-
-def braking_height(params=None, dt=1e-3):
-    """The braking explorer's default lifting height H [m]: room for every slider setting.
-
-    The lowest load height over the 16 extremes of the sliders t_k, rope
-    length, load and speed (the load sinks furthest with the longest t_k,
-    the highest speed and, as m3 > J_k, the lightest load), turned into the
-    H that keeps every one of those runs above the ground
-    (:func:`ground_clearance`), rounded up to :data:`HEIGHT_ROUNDING_M`,
-    never below ``params.H``. Table 1: 13.5 m (t_k = 5 s, v = 0.5 m/s,
-    m2 = 25 kg, l = 2 m: the drum stops after 45.7 s and 11.4 m); Table 1's
-    own H = 2 m leaves room only for its own run (t_k = 1 s sinks 0.41 m of
-    the 0.5 m below a 1.5 m rope).
-
-    Parameters
-    ----------
-    params : CraneParameters, optional
-        Reference set (default Table 1).
-    dt : float
-        Output step of the runs [s].
-    """
-    params = params or _table1()
-    needed = _braking_height(params, dt)
-    return max(params.H, HEIGHT_ROUNDING_M * math.ceil(needed / HEIGHT_ROUNDING_M - 1e-9))
-
-
-# -- figures --------------------------------------------------------------------
-
-
-
-def fit_y(ax, *arrays, margin=0.08, floor=None, sticky=True):
-    """Set y-limits to the range of the given arrays (NaN ignored) with a margin.
-
-    ``sticky``: keep the current limits while the data stays inside them and
-    fills at least 60 % of them, so that most slider moves keep the frame and
-    only the curves are redrawn (blitting).
-    """
-    values = [np.asarray(a, dtype=float).ravel() for a in arrays if np.size(a)]
-    values = np.concatenate(values) if values else np.array([0.0])
-    values = values[np.isfinite(values)]
-    lo, hi = (float(values.min()), float(values.max())) if values.size else (0.0, 1.0)
-    if floor is not None:
-        lo = min(lo, floor)
-    pad = (hi - lo) * margin or abs(hi) * margin or 1e-3
-    if sticky and getattr(ax, "_crane_fitted", False):
-        now_lo, now_hi = ax.get_ylim()
-        inside = now_lo <= lo - 0.3 * pad and hi + 0.3 * pad <= now_hi  # not touching the frame
-        if inside and (hi - lo) + 2 * pad >= 0.6 * (now_hi - now_lo):
-            return
-        # the curve left the frame: leave room on that side for the next steps of the drag,
-        # so that the axes do not jump at every step (and the frame can stay, see use_blit)
-        ahead = 2.5 * pad
-        ax.set_ylim(lo - pad - (ahead if lo < now_lo else 0.0), hi + pad + (ahead if hi > now_hi else 0.0))
-        return
-    ax._crane_fitted = True
-    ax.set_ylim(lo - pad, hi + pad)
 
 
 class MotionExplorer(LiveFigure):
@@ -449,6 +70,8 @@ class MotionExplorer(LiveFigure):
 
     case = "lifting"
     slider_names = ()
+    #: A lifting run lasts whole steps of this [s], so that most moves of T keep the time axis.
+    AXIS_STEP_S = 1.5
 
     def __init__(self, params=None, *, variant="paper", method="exact", dt=1e-3, figsize=(8.8, 4.2), **values):
         import ipywidgets as W
@@ -481,10 +104,18 @@ class MotionExplorer(LiveFigure):
         """The parameter set of the sliders (propagation rules of ``varied``)."""
         return self.base.varied(**{name: s.value for name, s in self.sliders.items()})
 
+    def run_length(self, params):
+        """Length of the plotted run [s]: :func:`crane.numerics.solvers.default_t_end` (the start and
+        its ring-down, or the drum stop and 2 s more), for lifting rounded up to :data:`AXIS_STEP_S`."""
+        t_end = default_t_end(params, self.case)
+        if self.case == "lifting":
+            return self.AXIS_STEP_S * math.ceil(t_end / self.AXIS_STEP_S - 1e-9)
+        return t_end
+
     def solve(self):
         p = self.params()
         return solve(p, self.case, variant=self.variant.value, method=self.method,
-                     t_end=end_time(p, self.case), dt=self.dt)
+                     t_end=self.run_length(p), dt=self.dt)
 
     def describe(self):
         """(case, slider values, parameters with variant and method, time series) for the export."""
@@ -533,8 +164,6 @@ class MotionExplorer(LiveFigure):
         self.ax_drum.set_ylabel(label("q3_dot"), color="C4")
         self.ax_q3.set_ylabel(label("q3"), color="C5")
         # no legend: the y-labels carry the colours of their curves (legends are slow to redraw)
-        from matplotlib.ticker import MaxNLocator  # here: the physics helpers need no matplotlib
-
         for ax in (self.ax_q1, self.ax_zoom, self.ax_S, self.ax_q2, self.ax_drum, self.ax_q3):
             # few tick labels: text is most of the cost of a redraw
             ax.yaxis.set_major_locator(MaxNLocator(nbins=5))

@@ -1,186 +1,27 @@
 """Explorers of the structure: mass reduction, eq. (1), and stiffness, eqs. (2)-(3).
 
 Used by ``notebooks/01_mass_reduction.ipynb`` and ``notebooks/02_stiffness.ipynb``.
-The notebooks explain and ask; the logic lives here:
+The notebooks explain and ask; the explorers live here, what they compute in
+:mod:`crane.analysis.structure`:
 
-- :func:`shape_functions`, :func:`draw_shape_factors`: where a factor near
-  eq. (1)'s 0.493 comes from (equivalent kinetic energy of a deflection shape).
 - :class:`MassReductionExplorer`: sliders for the girder mass m_nk and the
   trolley mass m_kol; the girder frequency f = √(c1/m1)/2π and the girder's
   response to the start of lifting (paper's model, eq. 23).
-- :func:`structure_parameters`, :func:`mode_frequencies`,
-  :func:`frequencies_vs_rope_length`, :class:`StiffnessExplorer`: sliders
-  for span L, second moment of area I, rope diameter d and rope length l;
-  static deflections and the natural frequencies and mode shapes.
-
-Assumptions the paper does not give (stated where they are used): the
-girder's Young's modulus E = 210 GPa (structural steel) and a span of 5 m;
-the second moment of area then follows from Table 1's c1 through eq. (2).
-The rope's E_u·κ (κ the metallic fill factor) follows from Table 1's c_ue,
-l = 1.5 m and the paper's d = 4 mm through eq. (3).
+- :class:`StiffnessExplorer`: sliders for span L, second moment of area I,
+  rope diameter d and rope length l; static deflections and the natural
+  frequencies and mode shapes.
 """
 import numpy as np
 
-from crane.physics import formulas
-from crane.analysis.modes import natural_frequencies
-from crane.physics.model import CraneModel
-from crane.params.parameters import CraneParameters
+from crane.analysis.structure import (DAMPING_RULES, E_STEEL, FACTORS, MODE_NAMES, ROPE_DIAMETER, SPAN_ASSUMED,
+                                      frequencies_vs_rope_length, girder_frequency, inferred_second_moment,
+                                      mode_frequencies, rope_modulus_table1, structure_parameters)
 from crane.figures.plotting import freeze_layout, screen_figure
-from crane.params.units import KN, MM
-from crane.notebook.widgets import LiveFigure, SliderSpec, make_slider, readout_table
-
-#: Young's modulus of the girder's steel [Pa] (assumed; the paper gives EI only as a symbol).
-E_STEEL = 210e9
-#: Span of the crane [m] (assumed; not in the paper). With E_STEEL it fixes I from c1.
-SPAN_ASSUMED = 5.0
-#: Rope diameter [m], given in the paper's Section 2.
-ROPE_DIAMETER = 4e-3
-
-#: Choices of the reduction factor of eq. (1) offered by the mass explorer.
-FACTORS = {
-    "0.493 (eq. 1, paper)": 0.493,
-    "48/π⁴ = 0.4928 (exact first frequency)": 48.0 / np.pi**4,
-    "17/35 = 0.486 (static shape)": 17.0 / 35.0,
-    "1/2 (half sine, first mode)": 0.5,
-}
-
-#: How the girder damping follows a change of m1.
-DAMPING_RULES = {
-    "b1 kept (Table 1)": "b1",
-    "δ kept: b1 from eq. (4)": "delta",
-}
-
-
-# -- eq. (1): the reduction factor --------------------------------------------------
-def shape_functions(n=401):
-    """Two deflection shapes of a simply supported beam, 1 at midspan.
-
-    Parameters
-    ----------
-    n : int
-        Number of points along the span.
-
-    Returns
-    -------
-    xi : ndarray
-        Position along the span x/L [-].
-    static : ndarray
-        Static deflection under a midspan point load, φ = 3ξ − 4ξ³ for
-        ξ <= 1/2 (mirrored) [-].
-    sine : ndarray
-        First mode of vibration, φ = sin(πξ) [-].
-    """
-    xi = np.linspace(0.0, 1.0, n)
-    half = np.minimum(xi, 1.0 - xi)
-    return xi, 3.0 * half - 4.0 * half**3, np.sin(np.pi * xi)
-
-
-def frequency_matching_factor():
-    """The factor κ = 48/π⁴ [-] that makes m1 = κ m_nk on c1 = 48EI/L³ ring at the beam's frequency.
-
-    A uniform simply supported beam of mass m and bending stiffness EI has
-    the first natural frequency ω² = π⁴ EI/(m L³). A single mass on the
-    midspan stiffness of eq. (2) has ω² = 48 EI/(L³ m1); equal frequencies
-    need m1 = (48/π⁴) m = 0.4928 m, eq. (1)'s 0.493 to three digits. (The
-    paper does not say how it found 0.493.)
-
-    Examples
-    --------
-    >>> round(frequency_matching_factor(), 4)
-    0.4928
-    """
-    return 48.0 / np.pi**4
-
-
-def draw_shape_factors(ax_shape, ax_square):
-    """Draw both shapes and their squares with κ = ∫φ² dξ; returns the artists.
-
-    The area under φ² is the share of the beam's mass that, moving with the
-    midspan deflection q, carries the same kinetic energy:
-    E_k = ½ (κ m_nk) q̇² (see :func:`crane.physics.formulas.mass_reduction_factor`).
-
-    Parameters
-    ----------
-    ax_shape, ax_square : matplotlib Axes
-        For φ(x/L) and for φ²(x/L).
-    """
-    xi, static, sine = shape_functions()
-    made = []
-    kappas = {"static": formulas.mass_reduction_factor("static"),
-              "sine": formulas.mass_reduction_factor("sine")}
-    styles = {"static": dict(color="#2c5d9e", label="static shape under a midspan load"),
-              "sine": dict(color="#c0392b", ls="--", label=r"half sine $\sin(\pi x/L)$")}
-    for key, phi in (("static", static), ("sine", sine)):
-        made += ax_shape.plot(xi, phi, lw=2.0, **styles[key])
-        label = f"{styles[key]['label']}: $\\kappa$ = {kappas[key]:.4f}"
-        made += ax_square.plot(xi, phi**2, lw=2.0, **{**styles[key], "label": label})
-        made.append(ax_square.fill_between(xi, phi**2, color=styles[key]["color"], alpha=0.12))
-    made.append(ax_shape.annotate("trolley at midspan:\nfactor 1", xy=(0.5, 1.0), xytext=(0.6, 0.55),
-                                  arrowprops=dict(arrowstyle="->", color="0.3"), fontsize=9))
-    for ax in (ax_shape, ax_square):
-        ax.set_xlabel("Position along the span $x/L$ [-]")
-        ax.set_xlim(0.0, 1.0)
-        ax.set_ylim(0.0, 1.55)
-        ax.grid(alpha=0.3)
-    ax_shape.set_ylabel(r"Deflection shape $\varphi = w/q$ [-]")
-    ax_square.set_ylabel(r"$\varphi^2$ [-] (area $=\kappa$)")
-    ax_shape.legend(loc="upper center", fontsize=8.5)
-    ax_square.legend(loc="upper center", fontsize=8.5, title_fontsize=8.5,
-                     title=f"eq. (1): 0.493; exact frequency: 48/$\\pi^4$ = {frequency_matching_factor():.4f}")
-    return made
-
-
-def girder_frequency(c1, m1):
-    """Natural frequency of the girder alone, f = √(c1/m1)/2π [Hz].
-
-    Parameters
-    ----------
-    c1 : float or array
-        Girder stiffness [N/m], eq. (2).
-    m1 : float or array
-        Reduced mass [kg], eq. (1).
-
-    Notes
-    -----
-    In the paper's model this is also the girder mode of the whole system:
-    with q1 = q3 and q2 = 0 only m1 moves (see :func:`paper_model_frequencies`).
-
-    Examples
-    --------
-    >>> round(float(girder_frequency(1.89e6, 75.0)), 3)
-    25.265
-    """
-    return np.sqrt(np.asarray(c1, dtype=float) / np.asarray(m1, dtype=float)) / (2.0 * np.pi)
-
-
-def paper_model_frequencies(params, case="lifting"):
-    """Natural frequencies of the paper's model in closed form [Hz].
-
-    The eigenproblem of eqs. (23)/(27) splits: the girder mode (q1 = ±q3,
-    q2 = 0) moves m1 alone, f = √(c1/m1)/2π; the rope mode (q1 = 0) is the
-    load against the mechanism on the rope, f = √(c_ue (m2 + m3)/(m2 m3))/2π;
-    the drum's rigid-body mode has f = 0.
-
-    Parameters
-    ----------
-    params : CraneParameters
-    case : {"lifting", "braking"}
-        Chooses m3.
-
-    Returns
-    -------
-    dict
-        ``{"rigid": 0.0, "rope": f_rope, "girder": f_girder}`` [Hz].
-
-    Examples
-    --------
-    >>> p = CraneParameters.from_table1()
-    >>> {k: round(v, 2) for k, v in paper_model_frequencies(p).items()}
-    {'rigid': 0.0, 'rope': 8.19, 'girder': 25.27}
-    """
-    m2, m3 = params.m2, params.m3(case)
-    rope = np.sqrt(params.c_ue * (m2 + m3) / (m2 * m3)) / (2.0 * np.pi)
-    return {"rigid": 0.0, "rope": float(rope), "girder": float(girder_frequency(params.c1, params.m1))}
+from crane.numerics.solvers import solve
+from crane.params.parameters import CraneParameters
+from crane.params.units import MM
+from crane.physics import formulas
+from crane.notebook.widgets import SLIDERS, LiveFigure, SliderSpec, make_slider, readout_table
 
 
 class MassReductionExplorer(LiveFigure):
@@ -188,7 +29,7 @@ class MassReductionExplorer(LiveFigure):
 
     Sliders: ``m_nk`` girder and cabin mass [kg], ``m_kol`` trolley mass
     [kg], ``factor`` (eq. 1's 0.493, 48/π⁴, 17/35 or 1/2; see
-    :data:`FACTORS`) and ``damping`` (keep
+    :data:`crane.analysis.structure.FACTORS`) and ``damping`` (keep
     Table 1's b1, or keep eq. (4)'s logarithmic decrement δ so that b1
     follows m1). The default reproduces Table 1's m1 = 75 kg with
     m_kol = 0 (m_nk = 75 kg / 0.493, rounded to 0.01 kg).
@@ -262,8 +103,6 @@ class MassReductionExplorer(LiveFigure):
         freeze_layout(fig)
 
     def _solve(self, params):
-        from crane.numerics.solvers import solve
-
         return solve(params, "lifting", t_end=self.T_END, dt=self.DT)
 
     def parameters(self):
@@ -308,143 +147,6 @@ class MassReductionExplorer(LiveFigure):
         return f"{case}-{rule}", values, params, frame
 
 
-# -- eqs. (2) and (3): the stiffnesses -------------------------------------------
-def inferred_second_moment(c1, E=E_STEEL, L=SPAN_ASSUMED):
-    """Second moment of area [m^4] that gives the stiffness c1 [N/m], eq. (2) inverted.
-
-    I = c1 L³ / (48 E), with Young's modulus E [Pa] and span L [m].
-
-    Examples
-    --------
-    >>> round(inferred_second_moment(1.89e6) * 1e8, 2)   # [cm^4] with E = 210 GPa, L = 5 m
-    2343.75
-    """
-    return float(c1) * float(L) ** 3 / (48.0 * float(E))
-
-
-def rope_modulus_table1(params=None, d=ROPE_DIAMETER):
-    """E_u·κ [Pa] implied by Table 1's c_ue and l and the paper's d = 4 mm, eq. (3).
-
-    Examples
-    --------
-    >>> round(rope_modulus_table1() / 1e9, 1)
-    74.6
-    """
-    p = params or CraneParameters.from_table1()
-    return float(formulas.rope_modulus_from_stiffness(p.c_ue, d, p.l))
-
-
-def structure_parameters(base, L, I, d, l, E=E_STEEL, E_u_kappa=None):
-    """A parameter set with c1 from eq. (2) and c_ue from eq. (3).
-
-    Parameters
-    ----------
-    base : CraneParameters
-        Supplies everything else (masses, b1, forces, H).
-    L : float
-        Span [m].
-    I : float
-        Second moment of area of the girder [m^4].
-    d : float
-        Rope diameter [m].
-    l : float
-        Rope length [m] (<= H).
-    E : float
-        Young's modulus of the girder [Pa].
-    E_u_kappa : float, optional
-        Rope modulus times fill factor [Pa]; default from Table 1
-        (:func:`rope_modulus_table1`).
-
-    Returns
-    -------
-    CraneParameters
-        c1 = 48EI/L³, c_ue = E_u κ π d²/(4 l), l = l; b2 scaled with c_ue
-        (same rope loss factor, as in ``CraneParameters.varied``). m1 is
-        kept: the sliders change stiffness only.
-
-    Examples
-    --------
-    >>> p = CraneParameters.from_table1()
-    >>> q = structure_parameters(p, 5.0, inferred_second_moment(p.c1), 4e-3, 1.5)
-    >>> round(q.c1 / p.c1, 12), round(q.c_ue / p.c_ue, 12)
-    (1.0, 1.0)
-    """
-    E_u_kappa = rope_modulus_table1(base) if E_u_kappa is None else E_u_kappa
-    c1 = float(formulas.girder_stiffness(E, I, L))
-    c_ue = float(formulas.rope_stiffness_from_diameter(d, E_u_kappa, l))
-    return base.with_values(c1=c1, c_ue=c_ue, b2=base.b2 * c_ue / base.c_ue, l=float(l))
-
-
-MODE_NAMES = ("rigid", "rope", "girder")
-
-
-def mode_frequencies(params, case="lifting", variant="paper"):
-    """Natural frequencies and mode shapes, named by what moves.
-
-    Uses :func:`crane.analysis.modes.natural_frequencies`. The mode with ω = 0 is
-    the drum's rigid-body mode; of the other two, the "girder" mode is the
-    one whose kinetic energy lies most in m1 (the mass velocities are
-    v = A_kin φ), the other is the "rope" mode (load against mechanism).
-
-    Parameters
-    ----------
-    params : CraneParameters
-    case : {"lifting", "braking"}
-    variant : {"paper", "rope-loaded"}
-
-    Returns
-    -------
-    dict
-        name -> ``(frequency [Hz], shape)`` with the shape over (q1, q2, q3)
-        scaled so that its largest entry is +1.
-
-    Examples
-    --------
-    >>> p = CraneParameters.from_table1()
-    >>> {k: round(f, 2) for k, (f, _) in mode_frequencies(p).items()}
-    {'rigid': 0.0, 'rope': 8.19, 'girder': 25.27}
-    """
-    model = CraneModel(params, case, variant)
-    modes = natural_frequencies(model)
-    freqs, shapes = modes.frequencies_hz, modes.shapes
-    rigid = int(np.argmin(freqs))
-    others = [k for k in range(3) if k != rigid]
-    v = model.kinematics @ shapes
-    energy = model.masses[:, None] * v**2
-    share_m1 = energy[0] / energy.sum(axis=0)
-    girder = max(others, key=lambda k: share_m1[k])
-    rope = [k for k in others if k != girder][0]
-    out = {}
-    for name, k in zip(MODE_NAMES, (rigid, rope, girder)):
-        phi = shapes[:, k]
-        out[name] = (float(freqs[k]), phi / phi[np.argmax(np.abs(phi))])
-    return out
-
-
-def frequencies_vs_rope_length(params, lengths, case="lifting", variant="paper", E_u_A_u=None):
-    """Natural frequencies [Hz] of the three modes over rope lengths [m].
-
-    The rope keeps its axial stiffness E_u·A_u (default c_ue·l of
-    ``params``), so c_ue = E_u A_u / l, eq. (3); everything else is kept.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Index ``rope_length_m``; columns ``rigid_Hz``, ``rope_Hz``,
-        ``girder_Hz``.
-    """
-    import pandas as pd
-
-    EA = params.c_ue * params.l if E_u_A_u is None else E_u_A_u
-    rows = []
-    for l in np.asarray(lengths, dtype=float):
-        # only the stiffness matters here; l itself is not checked against H
-        modes = mode_frequencies(params.with_values(c_ue=EA / l), case, variant)
-        rows.append([modes[name][0] for name in MODE_NAMES])
-    return pd.DataFrame(rows, columns=[f"{n}_Hz" for n in MODE_NAMES],
-                        index=pd.Index(np.asarray(lengths, dtype=float), name="rope_length_m"))
-
-
 #: Colours of the coordinates q1, q2, q3 (girder, load, mechanism) in the mode pictures.
 COORD_COLORS = ("#2c5d9e", "#d08a2e", "#4e9a4e")
 MODE_COLORS = {"rigid": "0.45", "rope": "#d08a2e", "girder": "#2c5d9e"}
@@ -469,7 +171,7 @@ class StiffnessExplorer(LiveFigure):
     params : CraneParameters
         The current set.
     modes : dict
-        :func:`mode_frequencies` of the current set (paper's model).
+        :func:`crane.analysis.structure.mode_frequencies` of the current set (paper's model).
     table : pandas.DataFrame
         The plotted frequencies against rope length (paper's model).
     values : dict
@@ -482,8 +184,6 @@ class StiffnessExplorer(LiveFigure):
     def __init__(self, params=None, E=E_STEEL, span=SPAN_ASSUMED):
         import ipywidgets as W
         import matplotlib.pyplot as plt
-
-        from crane.notebook.widgets import SLIDERS
 
         self.base = params or CraneParameters.from_table1()
         p = self.base

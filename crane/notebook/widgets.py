@@ -14,9 +14,9 @@ import time
 import ipywidgets as W
 import numpy as np
 
+from crane.analysis.motion import GROUND_SLIDERS
 from crane.figures.exports import export_figure, parameter_stem
 from crane.figures.plotting import canvas_shown, lecture_text, screen_figure
-from crane.params.parameters import SLIDERS as PARAMETER_SLIDERS
 
 
 @dataclass(frozen=True)
@@ -33,12 +33,10 @@ class SliderSpec:
 
 
 #: The workbook's sliders: the five of the slider rules (:data:`crane.params.parameters.SLIDERS`,
-#: ranges valid for every combination) and two of the explorers.
+#: ranges valid for every combination), the braking explorer's floor H
+#: (:data:`crane.analysis.motion.GROUND_SLIDERS`) and the RK4 step.
 SLIDERS = {
-    **{name: SliderSpec(s.label, s.unit, s.min, s.max, s.step, fmt=s.fmt) for name, s in PARAMETER_SLIDERS.items()},
-    # the braking explorer's floor: from the longest rope (the load then hangs at the
-    # floor) to above the lowest point of the slowest braking run of the other sliders
-    "H": SliderSpec("lifting height H", "m", 2.0, 15.0, 0.1, fmt=".1f"),
+    **{name: SliderSpec(s.label, s.unit, s.min, s.max, s.step, fmt=s.fmt) for name, s in GROUND_SLIDERS.items()},
     "dt": SliderSpec("RK4 step h", "ms", 0.1, 20.0, 0.1, to_si=1e-3, fmt=".1f"),
 }
 

@@ -5,12 +5,16 @@ the potential energy (21)/(26), the dissipation function (22) and the
 non-potential force Q3 = F_p (lifting) or −F_k (lowering), Lagrange's
 equation (10) gives the equations of motion. Set beside the printed
 equations (23) and (27) they show the misprints (model notes).
+
+For notebook 04's display: :func:`symbolic_mass_matrix` (the mass matrix from
+the kinematic table of :mod:`crane.physics.model`), :func:`latex_of` and
+:func:`kinetic_energy_latex` (LaTeX with dots for time derivatives).
 """
 from functools import lru_cache
 
 import sympy as sp
 
-from crane.physics.model import CASES, VARIANTS, check_choice
+from crane.physics.model import CASES, KINEMATICS, VARIANTS, check_choice
 
 t = sp.Symbol("t")
 m1, m2, m3, c1, c_ue, b1, b2, g, f_st = sp.symbols("m1 m2 m3 c1 c_ue b1 b2 g f_st", positive=True)
@@ -132,3 +136,68 @@ def matrices(case="lifting", variant="paper"):
     B = rows.jacobian(qd).subs({x: 0 for x in qdd})
     K = rows.jacobian(q).subs({x: 0 for x in list(qdd) + list(qd)})
     return M, B, K
+
+
+# -- display: the mass matrix from the kinematics, LaTeX with dots (notebook 04) --
+def symbolic_mass_matrix(case="lifting", variant="paper"):
+    """Kinematic matrix A (v = A q̇) and mass matrix Aᵀ diag(m1, m2, m3) A, in sympy.
+
+    E_k = ½ Σ m_i v_i² (eq. 11) = ½ q̇ᵀ (Aᵀ diag(m) A) q̇, so the mass matrix
+    follows from the velocities alone (eq. 12 for lifting).
+
+    Returns
+    -------
+    (A, M) : tuple of sympy.Matrix
+    """
+    check_choice("case", case, CASES)
+    check_choice("variant", variant, VARIANTS)
+    A = sp.Matrix(KINEMATICS[(case, variant)])
+    return A, A.T * sp.diag(m1, m2, m3) * A
+
+
+def dotted(expr):
+    """Replace q_i(t) and its time derivatives by symbols q_i, q̇_i, q̈_i (for display)."""
+    subs = {}
+    for i in range(3):
+        subs[qdd[i]] = sp.Symbol(rf"\ddot{{q}}_{{{i + 1}}}")
+        subs[qd[i]] = sp.Symbol(rf"\dot{{q}}_{{{i + 1}}}")
+    for i in range(3):
+        subs[q[i]] = sp.Symbol(f"q_{{{i + 1}}}")
+    # second derivatives first, so that q̇ is not replaced inside q̈
+    out = expr
+    for old in list(qdd) + list(qd) + list(q):
+        out = out.subs(old, subs[old]) if hasattr(out, "subs") else out
+    return out
+
+
+def latex_of(expr, rhs=None, collect=None):
+    """LaTeX of a sympy expression with dots for time derivatives; ``expr = rhs`` if given.
+
+    Parameters
+    ----------
+    expr : sympy expression
+    rhs : sympy expression or number, optional
+        Right side; ``"expr = rhs"`` is returned.
+    collect : sequence, optional
+        Terms to collect by (e.g. ``qdd``: one coefficient per
+        acceleration, as the paper prints its equations).
+
+    Examples
+    --------
+    >>> latex_of(m1 * qd[0] ** 2)
+    '\\\\dot{q}_{1}^{2} m_{1}'
+    """
+    out = dotted(sp.expand(expr) if collect is not None else expr)
+    if collect is not None:
+        out = sp.collect(out, [dotted(c) for c in collect])
+    text = sp.latex(out)
+    if rhs is not None:
+        text += " = " + sp.latex(dotted(rhs))
+    return text
+
+
+def kinetic_energy_latex(E_k):
+    """E_k as the paper prints (13) and (25): ½[...] with one coefficient per product of velocities."""
+    a, b, c = qd
+    products = [a * a, b * b, c * c, a * b, a * c, b * c]
+    return r"E_k = \frac{1}{2}\left[" + latex_of(2 * E_k, collect=products) + r"\right]"

@@ -7,10 +7,11 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from crane.notebook.motion import end_time, girder_stress, stiffest_mode
+from crane.analysis.motion import girder_stress
+from crane.numerics.rk4_stability import stiffest_mode
 from crane.physics.model import CraneModel
 from crane.params.parameters import CraneParameters
-from crane.numerics.solvers import solve
+from crane.numerics.solvers import default_t_end, solve
 
 P0 = CraneParameters.from_table1()
 
@@ -18,7 +19,7 @@ P0 = CraneParameters.from_table1()
 def _independent(**values):
     """The slider set solved here, not by the explorer."""
     q = P0.varied(**values)
-    return q, solve(q, "lifting", t_end=end_time(q, "lifting")).summary
+    return q, solve(q, "lifting", t_end=default_t_end(q, "lifting")).summary
 
 
 # -- a shorter T raises the lifting peak -------------------------------------------

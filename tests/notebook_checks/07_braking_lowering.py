@@ -8,10 +8,10 @@ import numpy as np
 from PIL import Image
 
 from crane.analysis.stress import paper_stress_comparison
-from crane.notebook.motion import braking_height, end_time, girder_stress, ground_advice, ground_clearance
+from crane.analysis.motion import braking_height, girder_stress, ground_advice, ground_clearance
 from crane.figures.exports import read_header
 from crane.params.parameters import CraneParameters
-from crane.numerics.solvers import solve
+from crane.numerics.solvers import default_t_end, solve
 from crane.notebook.widgets import SLIDERS
 
 P0 = CraneParameters.from_table1()
@@ -19,7 +19,7 @@ P0 = CraneParameters.from_table1()
 
 def _independent(**values):
     q = P0.varied(**values)
-    return q, solve(q, "braking", t_end=end_time(q, "braking"))
+    return q, solve(q, "braking", t_end=default_t_end(q, "braking"))
 
 
 # -- the drum stop marker moves with t_k ---------------------------------------------
@@ -96,7 +96,7 @@ y_a = np.array(explorer.q1_line.get_ydata())
 explorer.set(rope_length=2.0)
 y_b = np.array(explorer.q1_line.get_ydata())
 q_b = P0.varied(rope_length=2.0)
-ref_b = solve(q_b, "braking", variant="rope-loaded", t_end=end_time(q_b, "braking"))
+ref_b = solve(q_b, "braking", variant="rope-loaded", t_end=default_t_end(q_b, "braking"))
 assert np.allclose(y_b, ref_b.x[0] * 1e3, rtol=1e-12, atol=0)
 assert ref_b.summary.psi_girder < 1.01 < s.psi_girder   # the girder now carries the rope force
 early = np.array(explorer.q1_line.get_xdata()) < 1.0    # while the brake slips

@@ -10,7 +10,7 @@ import numpy as np
 from PIL import Image
 
 from crane.analysis import standards as st
-from crane.notebook.factor import PLOTTED_CODES
+from crane.analysis.factor import PLOTTED_CODES
 from crane.params.parameters import CraneParameters
 from crane.numerics.solvers import solve
 from crane.numerics.sweeps import sweep

@@ -1,0 +1,281 @@
+"""The structure of the crane: mass reduction, eq. (1), and stiffness, eqs. (2)-(3).
+
+What notebooks 01 and 02 compute (their explorers: :mod:`crane.notebook.structure`):
+
+- :func:`shape_functions`, :func:`frequency_matching_factor`: where a factor
+  near eq. (1)'s 0.493 comes from (equivalent kinetic energy of a deflection
+  shape; the picture: :func:`crane.figures.structure.draw_shape_factors`).
+- :func:`girder_frequency`, :func:`paper_model_frequencies`: the girder
+  frequency f = √(c1/m1)/2π and the paper's model's frequencies in closed form.
+- :func:`inferred_second_moment`, :func:`rope_modulus_table1`,
+  :func:`structure_parameters`: span L, second moment of area I, rope
+  diameter d and rope length l turned into c1 and c_ue.
+- :func:`mode_frequencies`, :func:`frequencies_vs_rope_length`: the natural
+  frequencies and mode shapes, named by what moves.
+
+Assumptions the paper does not give (stated where they are used): the
+girder's Young's modulus E = 210 GPa (structural steel) and a span of 5 m;
+the second moment of area then follows from Table 1's c1 through eq. (2).
+The rope's E_u·κ (κ the metallic fill factor) follows from Table 1's c_ue,
+l = 1.5 m and the paper's d = 4 mm through eq. (3).
+"""
+import numpy as np
+
+from crane.analysis.modes import natural_frequencies
+from crane.params.parameters import CraneParameters
+from crane.physics import formulas
+from crane.physics.model import CraneModel
+
+#: Young's modulus of the girder's steel [Pa] (assumed; the paper gives EI only as a symbol).
+E_STEEL = 210e9
+#: Span of the crane [m] (assumed; not in the paper). With E_STEEL it fixes I from c1.
+SPAN_ASSUMED = 5.0
+#: Rope diameter [m], given in the paper's Section 2.
+ROPE_DIAMETER = 4e-3
+
+#: Choices of the reduction factor of eq. (1) [-] (the mass explorer offers them): label -> value.
+FACTORS = {
+    "0.493 (eq. 1, paper)": 0.493,
+    "48/π⁴ = 0.4928 (exact first frequency)": 48.0 / np.pi**4,
+    "17/35 = 0.486 (static shape)": 17.0 / 35.0,
+    "1/2 (half sine, first mode)": 0.5,
+}
+
+#: How the girder damping follows a change of m1 (label -> rule): keep Table 1's b1, or keep eq. (4)'s
+#: logarithmic decrement δ so that b1 follows m1.
+DAMPING_RULES = {
+    "b1 kept (Table 1)": "b1",
+    "δ kept: b1 from eq. (4)": "delta",
+}
+
+
+# -- eq. (1): the reduction factor --------------------------------------------------
+def shape_functions(n=401):
+    """Two deflection shapes of a simply supported beam, 1 at midspan.
+
+    Parameters
+    ----------
+    n : int
+        Number of points along the span.
+
+    Returns
+    -------
+    xi : ndarray
+        Position along the span x/L [-].
+    static : ndarray
+        Static deflection under a midspan point load, φ = 3ξ − 4ξ³ for
+        ξ <= 1/2 (mirrored) [-].
+    sine : ndarray
+        First mode of vibration, φ = sin(πξ) [-].
+    """
+    xi = np.linspace(0.0, 1.0, n)
+    half = np.minimum(xi, 1.0 - xi)
+    return xi, 3.0 * half - 4.0 * half**3, np.sin(np.pi * xi)
+
+
+def frequency_matching_factor():
+    """The factor κ = 48/π⁴ [-] that makes m1 = κ m_nk on c1 = 48EI/L³ ring at the beam's frequency.
+
+    A uniform simply supported beam of mass m and bending stiffness EI has
+    the first natural frequency ω² = π⁴ EI/(m L³). A single mass on the
+    midspan stiffness of eq. (2) has ω² = 48 EI/(L³ m1); equal frequencies
+    need m1 = (48/π⁴) m = 0.4928 m, eq. (1)'s 0.493 to three digits. (The
+    paper does not say how it found 0.493.)
+
+    Examples
+    --------
+    >>> round(frequency_matching_factor(), 4)
+    0.4928
+    """
+    return 48.0 / np.pi**4
+
+
+def girder_frequency(c1, m1):
+    """Natural frequency of the girder alone, f = √(c1/m1)/2π [Hz].
+
+    Parameters
+    ----------
+    c1 : float or array
+        Girder stiffness [N/m], eq. (2).
+    m1 : float or array
+        Reduced mass [kg], eq. (1).
+
+    Notes
+    -----
+    In the paper's model this is also the girder mode of the whole system:
+    with q1 = q3 and q2 = 0 only m1 moves (see :func:`paper_model_frequencies`).
+
+    Examples
+    --------
+    >>> round(float(girder_frequency(1.89e6, 75.0)), 3)
+    25.265
+    """
+    return np.sqrt(np.asarray(c1, dtype=float) / np.asarray(m1, dtype=float)) / (2.0 * np.pi)
+
+
+def paper_model_frequencies(params, case="lifting"):
+    """Natural frequencies of the paper's model in closed form [Hz].
+
+    The eigenproblem of eqs. (23)/(27) splits: the girder mode (q1 = ±q3,
+    q2 = 0) moves m1 alone, f = √(c1/m1)/2π; the rope mode (q1 = 0) is the
+    load against the mechanism on the rope, f = √(c_ue (m2 + m3)/(m2 m3))/2π;
+    the drum's rigid-body mode has f = 0.
+
+    Parameters
+    ----------
+    params : CraneParameters
+    case : {"lifting", "braking"}
+        Chooses m3.
+
+    Returns
+    -------
+    dict
+        ``{"rigid": 0.0, "rope": f_rope, "girder": f_girder}`` [Hz].
+
+    Examples
+    --------
+    >>> p = CraneParameters.from_table1()
+    >>> {k: round(v, 2) for k, v in paper_model_frequencies(p).items()}
+    {'rigid': 0.0, 'rope': 8.19, 'girder': 25.27}
+    """
+    m2, m3 = params.m2, params.m3(case)
+    rope = np.sqrt(params.c_ue * (m2 + m3) / (m2 * m3)) / (2.0 * np.pi)
+    return {"rigid": 0.0, "rope": float(rope), "girder": float(girder_frequency(params.c1, params.m1))}
+
+
+# -- eqs. (2) and (3): the stiffnesses -------------------------------------------
+def inferred_second_moment(c1, E=E_STEEL, L=SPAN_ASSUMED):
+    """Second moment of area [m^4] that gives the stiffness c1 [N/m], eq. (2) inverted.
+
+    I = c1 L³ / (48 E), with Young's modulus E [Pa] and span L [m].
+
+    Examples
+    --------
+    >>> round(inferred_second_moment(1.89e6) * 1e8, 2)   # [cm^4] with E = 210 GPa, L = 5 m
+    2343.75
+    """
+    return float(c1) * float(L) ** 3 / (48.0 * float(E))
+
+
+def rope_modulus_table1(params=None, d=ROPE_DIAMETER):
+    """E_u·κ [Pa] implied by Table 1's c_ue and l and the paper's d = 4 mm, eq. (3).
+
+    Examples
+    --------
+    >>> round(rope_modulus_table1() / 1e9, 1)
+    74.6
+    """
+    p = params or CraneParameters.from_table1()
+    return float(formulas.rope_modulus_from_stiffness(p.c_ue, d, p.l))
+
+
+def structure_parameters(base, L, I, d, l, E=E_STEEL, E_u_kappa=None):
+    """A parameter set with c1 from eq. (2) and c_ue from eq. (3).
+
+    Parameters
+    ----------
+    base : CraneParameters
+        Supplies everything else (masses, b1, forces, H).
+    L : float
+        Span [m].
+    I : float
+        Second moment of area of the girder [m^4].
+    d : float
+        Rope diameter [m].
+    l : float
+        Rope length [m] (<= H).
+    E : float
+        Young's modulus of the girder [Pa].
+    E_u_kappa : float, optional
+        Rope modulus times fill factor [Pa]; default from Table 1
+        (:func:`rope_modulus_table1`).
+
+    Returns
+    -------
+    CraneParameters
+        c1 = 48EI/L³, c_ue = E_u κ π d²/(4 l), l = l; b2 scaled with c_ue
+        (same rope loss factor, as in ``CraneParameters.varied``). m1 is
+        kept: the sliders change stiffness only.
+
+    Examples
+    --------
+    >>> p = CraneParameters.from_table1()
+    >>> q = structure_parameters(p, 5.0, inferred_second_moment(p.c1), 4e-3, 1.5)
+    >>> round(q.c1 / p.c1, 12), round(q.c_ue / p.c_ue, 12)
+    (1.0, 1.0)
+    """
+    E_u_kappa = rope_modulus_table1(base) if E_u_kappa is None else E_u_kappa
+    c1 = float(formulas.girder_stiffness(E, I, L))
+    c_ue = float(formulas.rope_stiffness_from_diameter(d, E_u_kappa, l))
+    return base.with_values(c1=c1, c_ue=c_ue, b2=base.b2 * c_ue / base.c_ue, l=float(l))
+
+
+MODE_NAMES = ("rigid", "rope", "girder")
+
+
+def mode_frequencies(params, case="lifting", variant="paper"):
+    """Natural frequencies and mode shapes, named by what moves.
+
+    Uses :func:`crane.analysis.modes.natural_frequencies`. The mode with ω = 0 is
+    the drum's rigid-body mode; of the other two, the "girder" mode is the
+    one whose kinetic energy lies most in m1 (the mass velocities are
+    v = A_kin φ), the other is the "rope" mode (load against mechanism).
+
+    Parameters
+    ----------
+    params : CraneParameters
+    case : {"lifting", "braking"}
+    variant : {"paper", "rope-loaded"}
+
+    Returns
+    -------
+    dict
+        name -> ``(frequency [Hz], shape)`` with the shape over (q1, q2, q3)
+        scaled so that its largest entry is +1.
+
+    Examples
+    --------
+    >>> p = CraneParameters.from_table1()
+    >>> {k: round(f, 2) for k, (f, _) in mode_frequencies(p).items()}
+    {'rigid': 0.0, 'rope': 8.19, 'girder': 25.27}
+    """
+    model = CraneModel(params, case, variant)
+    modes = natural_frequencies(model)
+    freqs, shapes = modes.frequencies_hz, modes.shapes
+    rigid = int(np.argmin(freqs))
+    others = [k for k in range(3) if k != rigid]
+    v = model.kinematics @ shapes
+    energy = model.masses[:, None] * v**2
+    share_m1 = energy[0] / energy.sum(axis=0)
+    girder = max(others, key=lambda k: share_m1[k])
+    rope = [k for k in others if k != girder][0]
+    out = {}
+    for name, k in zip(MODE_NAMES, (rigid, rope, girder)):
+        phi = shapes[:, k]
+        out[name] = (float(freqs[k]), phi / phi[np.argmax(np.abs(phi))])
+    return out
+
+
+def frequencies_vs_rope_length(params, lengths, case="lifting", variant="paper", E_u_A_u=None):
+    """Natural frequencies [Hz] of the three modes over rope lengths [m].
+
+    The rope keeps its axial stiffness E_u·A_u (default c_ue·l of
+    ``params``), so c_ue = E_u A_u / l, eq. (3); everything else is kept.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``rope_length_m``; columns ``rigid_Hz``, ``rope_Hz``,
+        ``girder_Hz``.
+    """
+    import pandas as pd
+
+    EA = params.c_ue * params.l if E_u_A_u is None else E_u_A_u
+    rows = []
+    for l in np.asarray(lengths, dtype=float):
+        # only the stiffness matters here; l itself is not checked against H
+        modes = mode_frequencies(params.with_values(c_ue=EA / l), case, variant)
+        rows.append([modes[name][0] for name in MODE_NAMES])
+    return pd.DataFrame(rows, columns=[f"{n}_Hz" for n in MODE_NAMES],
+                        index=pd.Index(np.asarray(lengths, dtype=float), name="rope_length_m"))
+
