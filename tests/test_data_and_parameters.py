@@ -9,7 +9,7 @@ from crane.params.parameters import FIELDS, CraneParameters
 
 
 def test_table1_in_si_as_the_notes_convert_it(table1):
-    # model notes, "Units": kN/cm -> 1e5 N/m, kNs/cm -> 1e5 N s/m, kN -> 1e3 N
+    # docs/model-notes.md, "Units": kN/cm -> 1e5 N/m, kNs/cm -> 1e5 N s/m, kN -> 1e3 N
     assert table1.c1 == 1.890e6 and table1.c_ue == 6.25e5
     assert table1.b1 == 1.2e4 and table1.b2 == 3.75e3
     assert table1.F_din == 1e3 and table1.F_k == 2.53e3

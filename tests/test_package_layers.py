@@ -85,6 +85,24 @@ def test_third_party_ui_libraries_only_in_their_layers():
     assert not wrong, "\n".join(wrong)
 
 
+def test_no_crane_import_hides_in_a_function():
+    """Below the command line every crane import stands at the top of its module, where a loop
+    would show; the command line may defer a layer it needs for one command only."""
+    hidden = []
+    for name, path in MODULES.items():
+        if name.startswith("crane.cli"):
+            continue
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                for inner in ast.walk(node):
+                    if isinstance(inner, ast.ImportFrom) and (inner.module or "").startswith("crane"):
+                        hidden.append(f"{path.relative_to(PACKAGE.parent)}:{inner.lineno} {inner.module}")
+                    elif isinstance(inner, ast.Import) and any(a.name.startswith("crane") for a in inner.names):
+                        hidden.append(f"{path.relative_to(PACKAGE.parent)}:{inner.lineno}")
+    assert not hidden, "crane imports inside functions:\n" + "\n".join(hidden)
+
+
 def test_no_import_loop():
     graph = {name: {t for t, _ in targets} for name, targets in crane_graph().items()}
     # the package's face imports its layers; a layer never imports the face

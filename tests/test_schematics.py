@@ -93,7 +93,7 @@ def test_animation_positions_follow_the_papers_kinematics(case, lifting, braking
         anim.frame(i)
         q1, q2, q3 = result.x[:3, anim.indices[i]]
         d = anim.drawing
-        # absolute displacements (up positive), model notes / eq. (12) / eq. (27)
+        # absolute displacements (up positive), docs/model-notes.md / eq. (12) / eq. (27)
         assert d.m1.bottom - ref.drawing.m1.bottom == pytest.approx(-150.0 * q1)
         assert d.m3.bottom - ref.drawing.m3.bottom == pytest.approx(up * q3 - 150.0 * q1)
         assert d.m2.bottom - ref.drawing.m2.bottom == pytest.approx(-150.0 * q1 - 1500.0 * q2 + up * q3)

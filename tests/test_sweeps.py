@@ -111,7 +111,7 @@ def test_tk_speed_braking_agrees_with_single_simulations(table1, variant):
 def test_speed_rope_length_lifting_agrees_with_single_simulations(table1, variant):
     s = sweep_speed_rope_length(table1, [0.05, 0.3], [0.4, 1.5, 2.0], variant=variant)
     check_against_single(s, table1, "lifting", variant)
-    if variant == "paper":   # the girder does not see the rope (model notes)
+    if variant == "paper":   # the girder does not see the rope (docs/model-notes.md)
         assert np.ptp(s.psi_girder, axis=1).max() < 1e-12
         assert np.ptp(s.psi_rope, axis=1).min() > 1e-3
 

@@ -327,7 +327,7 @@ def curve_slopes(params=None, curves=None, fit_range=(0.02, 0.4)):
 def lifting_step_estimate(params):
     """ψ of the paper's lifting case as a step of F_din on the girder oscillator.
 
-    In the paper's model m1 q̈1 + b1 q̇1 + c1 q1 = F_p(t) (model notes). F_p
+    In the paper's model m1 q̈1 + b1 q̇1 + c1 q1 = F_p(t) (docs/model-notes.md). F_p
     jumps by F_din at t = 0 and hardly falls before the peak (t ≈ π/ω_d ≪ T),
     so the girder overshoots like a damped oscillator after a step.
 

@@ -117,7 +117,7 @@ def own_weight_offset(q1_lifting, q1_braking, sigma_u=SIGMA_LIFTING_PAPER, sigma
 
     A hypothesis, not a finding: the paper does not say whether its σ_u and
     σ_k include a part that does not scale with the model's q1 (the crane's
-    own weight, model notes). Solving σ0 + k q1,l = σ_u, σ0 + k q1,b = σ_k
+    own weight, docs/model-notes.md). Solving σ0 + k q1,l = σ_u, σ0 + k q1,b = σ_k
     gives the σ0 and k [Pa/m] such an offset would need.
 
     Returns

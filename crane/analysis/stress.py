@@ -36,7 +36,7 @@ def stress(q1, q1_ref, sigma_ref=SIGMA_LIFTING_PAPER):
     Notes
     -----
     Both deflections are measured in the model's coordinate, from the girder
-    already deflected by its own weight (model notes); a stress that includes
+    already deflected by its own weight (docs/model-notes.md); a stress that includes
     the own weight would not scale with q1 alone.
 
     Examples

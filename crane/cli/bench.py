@@ -14,9 +14,11 @@ from pathlib import Path
 
 import numpy as np
 
-from crane.physics.model import CraneModel
-from crane.params.parameters import CraneParameters
+from crane.numerics import sweeps
+from crane.numerics.exact import augmented
 from crane.numerics.solvers import solve
+from crane.params.parameters import CraneParameters
+from crane.physics.model import CraneModel
 
 T_END = 3.0   # s, lifting, Table 1
 DT = 1e-3     # s, output every 1 ms
@@ -42,8 +44,6 @@ def reference_q1(params, t_end=T_END, dt=DT, digits=30):
     of double-precision round-off (and of scipy's expm).
     """
     import mpmath as mp
-
-    from crane.numerics.exact import augmented
 
     mp.mp.dps = digits
     model = CraneModel(params, "lifting")
@@ -87,8 +87,6 @@ def single_scenario(repeat=30):
 
 def sweep(n=100, repeat=3):
     """Time [s] of an n × n sweep over T and load (lifting): ψ and peak deflection."""
-    from crane.numerics import sweeps
-
     p = CraneParameters.from_table1()
     T = np.linspace(0.2, 3.0, n)
     load = np.linspace(50.0, 1000.0, n)
@@ -107,7 +105,7 @@ def slider(changes=50, seed=0):
     import matplotlib
 
     matplotlib.use("Agg", force=False)
-    from crane.notebook.motion import LiftingExplorer
+    from crane.notebook.motion import LiftingExplorer  # after the backend is chosen
 
     explorer = LiftingExplorer()
     rng = np.random.default_rng(seed)

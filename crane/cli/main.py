@@ -12,6 +12,7 @@ import math
 import sys
 from pathlib import Path
 
+from crane.cli import standards as cli_standards
 from crane.figures.exports import safe_path
 from crane.numerics.solvers import solve
 from crane.params.errors import CraneInputError
@@ -80,12 +81,7 @@ def build_parser():
     f.add_argument("--format", default="png,pdf,svg", metavar="LIST", help="comma-separated: png, pdf, svg")
     f.add_argument("--force", action="store_true", help="overwrite existing files")
 
-    try:
-        from crane.cli import standards as cli_standards
-    except ImportError:  # pragma: no cover - the module ships with the package
-        cli_standards = None
-    if cli_standards is not None:
-        cli_standards.add_parser(sub)
+    cli_standards.add_parser(sub)
     return parser
 
 
@@ -203,15 +199,13 @@ def main(argv=None):
         if args.command == "simulate":
             return _simulate(args)
         if args.command == "figures":
-            from crane.figures.report import write_report_figures
+            from crane.figures.report import write_report_figures  # Matplotlib only for this command
 
             formats = [f.strip() for f in args.format.split(",") if f.strip()]
             for path in write_report_figures(Path(args.out), formats, overwrite=args.force):
                 print(path)
             return 0
         if args.command == "standards":
-            from crane.cli import standards as cli_standards
-
             return cli_standards.run(args)
     except CraneInputError as exc:
         print(f"python -m crane: error: {exc}", file=sys.stderr)

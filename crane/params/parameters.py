@@ -2,10 +2,10 @@
 
 Made from Table 1 of the paper (``CraneParameters.from_table1()``). The load
 weight is ``Q = m2*g``: Table 1's Q = 2.5 kN is m2*g rounded, and the initial
-states (24) and (28) are equilibria only with Q = m2*g (see the model notes).
+states (24) and (28) are equilibria only with Q = m2*g (see docs/model-notes.md).
 
 The slider method :meth:`CraneParameters.varied` applies one documented set of
-propagation rules (model notes, "Slider propagation") so that a change of rope
+propagation rules (docs/model-notes.md, "Slider propagation") so that a change of rope
 length, load, acceleration time, braking time or speed moves the derived
 quantities with it; at the reference values it returns the set unchanged.
 """
@@ -65,7 +65,7 @@ SLIDERS = {
 
 
 def vary(params, **sliders):
-    r"""The slider rules (model notes, "Slider propagation"), array-first.
+    r"""The slider rules (docs/model-notes.md, "Slider propagation"), array-first.
 
     Parameters
     ----------

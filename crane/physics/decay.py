@@ -11,7 +11,7 @@ relation for a viscously damped oscillator m ẍ + b ẋ + c x = 0,
 which this module uses to measure δ on a sampled decay
 (:func:`measure_log_decrement`) and to recover b both ways. The same closed
 form solves the girder equation of the paper's model,
-m1 q̈1 + b1 q̇1 + c1 q1 = F_p(t) or F_k (model notes), without the
+m1 q̈1 + b1 q̇1 + c1 q1 = F_p(t) or F_k (docs/model-notes.md), without the
 three-mass machinery (:func:`girder_response`).
 
 References

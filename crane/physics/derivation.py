@@ -4,7 +4,7 @@ From the velocities v = A_kin q̇ (eq. 12 for lifting), the kinetic energy (11),
 the potential energy (21)/(26), the dissipation function (22) and the
 non-potential force Q3 = F_p (lifting) or −F_k (lowering), Lagrange's
 equation (10) gives the equations of motion. Set beside the printed
-equations (23) and (27) they show the misprints (model notes).
+equations (23) and (27) they show the misprints (docs/model-notes.md).
 
 For notebook 04's display: :func:`symbolic_mass_matrix` (the mass matrix from
 the kinematic table of :mod:`crane.physics.model`), :func:`latex_of` and
@@ -25,7 +25,7 @@ qdd = qd.diff(t)
 
 
 def _velocities(case, variant):
-    """Velocities of (m1, m2, m3), written out from the model notes: eq. (12) for
+    """Velocities of (m1, m2, m3), written out from docs/model-notes.md: eq. (12) for
     lifting, as implied by eq. (27) for lowering, v3 = q̇3 in the rope-loaded
     extension; independent of the numeric table in :mod:`crane.physics.model`."""
     a, b, c = (x.diff(t) for x in q)

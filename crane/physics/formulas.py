@@ -487,7 +487,7 @@ def brake_torque(Q, D_d, m_q, v_diz, i_k, t_k, J1, n_em, i_m, eta_m):
               + 1.1\\,\\frac{J_1 n_{em} i_m \\eta_m}{9.55\\,t_k} \\qquad (9)
 
     The printed first term Q·D_d/(2t) is not a torque; it is the static
-    holding torque Q·D_d/2 (model notes). The other two terms are the inertia
+    holding torque Q·D_d/2 (docs/model-notes.md). The other two terms are the inertia
     torques that stop the load and the rotating masses in t_k.
 
     Examples

@@ -6,7 +6,7 @@ then hangs freely on the rope. The model is built on the kinematics of the
 ``"rope-loaded"`` variant of :mod:`crane.physics.model` (lifting: v1 = q̇1,
 v2 = q̇1 + q̇2 − q̇3, v3 = q̇3), in which the girder carries the rope tension:
 m1 q̈1 + b1 q̇1 + c1 q1 = S. It is an extension of the paper, whose lifting
-case starts with the load already hanging (model notes, "Dynamic factors").
+case starts with the load already hanging (docs/model-notes.md, "Dynamic factors").
 
 Coordinates as in :mod:`crane.physics.model` (SI): q1 girder deflection [m], measured
 from the girder deflected by its own weight; q2 rope elongation beyond the

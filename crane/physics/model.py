@@ -1,7 +1,7 @@
 """The three-mass model of the paper: lifting, eqs. (23)-(24), and braking
 while lowering, eqs. (27)-(28), built from the kinematics.
 
-Coordinates (model notes): q1 girder deflection at the suspension point
+Coordinates (docs/model-notes.md): q1 girder deflection at the suspension point
 (down positive) [m], q2 rope elongation beyond its static stretch f_st [m],
 q3 drum travel reduced to the rope [m] (lifting: reeled in; lowering: paid out).
 
@@ -402,7 +402,7 @@ class CraneModel:
         return self.sign * Q3
 
     def rope_force(self, q, qd):
-        """Rope force S = c_ue (q2 + f_st) + b2 q̇2 [N] (model notes)."""
+        """Rope force S = c_ue (q2 + f_st) + b2 q̇2 [N] (docs/model-notes.md)."""
         p = self.params
         return p.c_ue * (q[1] + p.f_st) + p.b2 * qd[1]
 
@@ -459,7 +459,7 @@ def drum_stop_estimate(params):
 def girder_identity_residual(model, t, q1, q1d, q1dd, hoist_force):
     """Residual of m1 q̈1 + b1 q̇1 + c1 q1 − F [N], zero in the paper's model.
 
-    F is F_p for lifting, F_k for lowering while the brake slips (model notes,
+    F is F_p for lifting, F_k for lowering while the brake slips (docs/model-notes.md,
     "A consequence worth teaching").
     """
     p = model.params
