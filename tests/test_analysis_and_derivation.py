@@ -27,12 +27,12 @@ def test_modes_solve_the_eigenproblem(table1, case, variant):
 
 def test_frequencies_against_two_limits(table1):
     # a very soft rope decouples the girder: its frequency tends to sqrt(c1/m1)
-    soft = table1.with_values(c_ue=1.0)
+    soft = table1.with_values(c_ue=1e3)   # the softest rope of RANGES
     f = natural_frequencies(CraneModel(soft, "lifting")).frequencies_hz
     assert f[2] == pytest.approx(np.sqrt(1.89e6 / 75) / (2 * np.pi), rel=1e-5)
     # and a very stiff girder leaves the load on the rope against the drum:
     # reduced mass m2 m3/(m2+m3) on c_ue
-    stiff = table1.with_values(c1=1e14)
+    stiff = table1.with_values(c1=1e10)   # the stiffest girder of RANGES
     f = natural_frequencies(CraneModel(stiff, "lifting")).frequencies_hz
     mu = 250 * 4150 / 4400
     assert f[1] == pytest.approx(np.sqrt(6.25e5 / mu) / (2 * np.pi), rel=1e-5)

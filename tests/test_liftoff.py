@@ -122,7 +122,7 @@ def test_rope_factor_tends_to_the_rigid_girder_closed_form(table1):
     errors = []
     for c1 in (1e8, 1e9, 1e10):
         p = base.with_values(c1=c1)
-        psi = lift(p, t_end=0.5, dt=1e-4).summary.psi_rope
+        psi = lift(p, t_end=0.5, dt=5e-5).summary.psi_rope   # 8 samples a period of the stiffest girder
         err = abs(psi - limit) / (limit - 1.0)
         assert err <= p.c_ue / c1
         errors.append(err)

@@ -197,9 +197,9 @@ def test_frame_columns_and_index(table1):
 
 
 def test_bad_time_grid(table1):
-    with pytest.raises(CraneInputError, match="dt must be a finite number > 0 s"):
+    with pytest.raises(CraneInputError, match=r"dt \(output step\) must be a finite number > 0 s"):
         solve(table1, dt=0)
-    with pytest.raises(CraneInputError, match="t_end must be a finite number > 0 s, got -1.0 s"):
+    with pytest.raises(CraneInputError, match=r"t_end \(end of the run\) must be a finite number between 1e-06 and 3600 s, got -1.0 s"):
         solve(table1, t_end=-1)
 
 

@@ -53,9 +53,10 @@ def rk4_versus_exact(params, h, case="lifting", variant="paper", window=RK4_WIND
         ``error`` = max |q1,RK4 − q1,exact| over the window [m] (``inf`` if
         RK4 overflowed).
     """
-    exact = solve(params, case, variant=variant, method="exact", t_end=window, dt=h)
+    # the demonstration of an unstable step: solve where solve() would refuse h (allow_coarse)
+    exact = solve(params, case, variant=variant, method="exact", t_end=window, dt=h, allow_coarse=True)
     with np.errstate(over="ignore", invalid="ignore"):
-        rk4 = solve(params, case, variant=variant, method="rk4", t_end=window, dt=h)
+        rk4 = solve(params, case, variant=variant, method="rk4", t_end=window, dt=h, allow_coarse=True)
         diff = np.abs(rk4.x[0] - exact.x[0])
     if not np.all(np.isfinite(rk4.x)):
         bad = np.flatnonzero(~np.all(np.isfinite(rk4.x), axis=0))[0]

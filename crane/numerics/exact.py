@@ -69,6 +69,51 @@ def power_apply(Phi, y, k):
         power = power @ power
 
 
+def state_at(phase, t0, x0, s):
+    """The exact state [m, m/s] a time s [s] after (t0, x0) in a phase: exp(G s) y(t0)."""
+    G = augmented(phase.A, phase.forcing)
+    return (expm(G * s) @ augmented_state(x0, t0))[: x0.shape[0]]
+
+
+def peak_in_step(phase, t0, x0, width, row):
+    """Largest value of an output row·y over [t0, t0 + width] of one phase, on the exact solution.
+
+    Parameters
+    ----------
+    phase : Phase
+    t0 : float
+        Start of the interval [s].
+    x0 : ndarray, shape (6,)
+        State at t0.
+    width : float
+        Length of the interval [s], inside the phase.
+    row : ndarray, shape (9,)
+        The output as a linear function of y = (x, 1, t, t²): e.g. q1 = (1, 0, ...), the rope
+        force S = c_ue (q2 + f_st) + b2 q̇2.
+
+    Returns
+    -------
+    (t_peak, value) : (float, float)
+        Where the output's slope row·G·y falls through zero inside the interval, found by
+        Brent's method on the exact solution (as the drum stop is); else the larger end.
+    """
+    G = augmented(phase.A, phase.forcing)
+    y0 = augmented_state(x0, t0)
+    slope_row = row @ G
+
+    def slope(s):
+        return float(slope_row @ (expm(G * s) @ y0))
+
+    ends = [(t0, float(row @ y0)), (t0 + width, float(row @ (expm(G * width) @ y0)))]
+    best = max(ends, key=lambda e: e[1])
+    if width > 0.0 and slope(0.0) > 0.0 > slope(width):
+        s = brentq(slope, 0.0, width, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+        value = float(row @ (expm(G * s) @ y0))
+        if value > best[1]:
+            best = (t0 + s, value)
+    return best
+
+
 def _locate_event(G, event, y_a, width):
     """Time s in (0, width] where event·x(s) falls through zero, x(s) = exp(G s) y_a.
 
@@ -129,7 +174,11 @@ def run_phase(phase, t0, x0, t_out, t_stop):
     if len(taus):
         y_first = expm(G * taus[0]) @ y0
         dt = taus[1] - taus[0] if len(taus) > 1 else 0.0
-        Y = propagate(expm(G * dt), y_first, len(taus))
+        # the grid is uniform but for a shorter last step, where dt does not divide t_end
+        short = len(taus) > 2 and abs((taus[-1] - taus[-2]) - dt) > 1e-9 * dt
+        Y = propagate(expm(G * dt), y_first, len(taus) - short)
+        if short:
+            Y = np.column_stack([Y, expm(G * (taus[-1] - taus[-2])) @ Y[:, -1]])
     else:
         Y = np.empty((G.shape[0], 0))
     # the end of the phase, from the last sample (short steps keep expm accurate)

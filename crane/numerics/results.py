@@ -13,6 +13,7 @@ import math
 import numpy as np
 from scipy.integrate import cumulative_simpson
 
+from crane.numerics.exact import peak_in_step, state_at
 from crane.params.units import KN, MM
 
 COLUMNS = ("q1_m", "q2_m", "q3_m", "q1_dot_m_s", "q2_dot_m_s", "q3_dot_m_s")
@@ -238,11 +239,19 @@ class Result:
     def summary(self):
         """The :class:`Summary` of the run; peaks refined between samples."""
         p = self.params
-        t_peak, q1_max = hermite_peak(self.t, self.x[0], self.x[3])
         S = self.rope_force
         # S is not a state; its slope is c_ue q̇2 + b2 q̈2
         S_dot = p.c_ue * self.x[4] + p.b2 * self.qdd[1]
-        _, S_max = hermite_peak(self.t, S, S_dot)
+        if self.method == "exact":   # the peaks of the solution itself, between the samples
+            q1_row = np.zeros(9)
+            q1_row[0] = 1.0
+            S_row = np.zeros(9)
+            S_row[1], S_row[4], S_row[6] = p.c_ue, p.b2, p.c_ue * p.f_st
+            t_peak, q1_max = self._exact_peak(self.x[0], self.x[3], q1_row)
+            _, S_max = self._exact_peak(S, S_dot, S_row)
+        else:                        # the cubic Hermite interpolant of the samples
+            t_peak, q1_max = hermite_peak(self.t, self.x[0], self.x[3])
+            _, S_max = hermite_peak(self.t, S, S_dot)
         stop = self.events.get("drum_stop")
         return Summary(
             case=self.model.case, method=self.method, variant=self.model.variant,
@@ -254,6 +263,47 @@ class Result:
             load_height_min_m=float(np.min(self.model.load_height(self.q))),
             holding_force_max_N=self._holding_force_max(),
         )
+
+    def _exact_peak(self, y, ydot, row):
+        """(t, value) of the largest value of an output on the exact solution.
+
+        Every sampled local maximum within 2|Δ²y| of the largest sample (near a maximum the
+        true value exceeds a sample by at most ½|ÿ|h², and |Δ²y| ≈ |ÿ|h²) is a candidate;
+        on the steps beside it where the slope changes sign the maximum is found on the
+        solution (:func:`crane.numerics.exact.peak_in_step`), the phase switch inside a
+        step included.
+        """
+        t, n = self.t, len(self.t)
+        best = (float(t[int(np.argmax(y))]), float(np.max(y)))
+        if n < 3:
+            return best
+        curvature = np.zeros(n)
+        curvature[1:-1] = np.abs(y[2:] - 2 * y[1:-1] + y[:-2])
+        curvature[0], curvature[-1] = curvature[1], curvature[-2]
+        local = np.ones(n, dtype=bool)
+        local[1:] &= y[1:] >= y[:-1]
+        local[:-1] &= y[:-1] >= y[1:]
+        candidates = np.flatnonzero(local & (y >= best[1] - 2.0 * curvature))
+        steps = {i for k in candidates for i in (k - 1, k) if 0 <= i < n - 1 and ydot[i] > 0 >= ydot[i + 1]}
+        for i in sorted(steps):
+            for phase, t0, x0, width in self._pieces(i):
+                found = peak_in_step(phase, t0, x0, width, row)
+                if found[1] > best[1]:
+                    best = found
+        return best
+
+    def _pieces(self, i):
+        """The step [t_i, t_i+1] as (phase, t0, x0, width): one piece, or two across a phase switch."""
+        pa, pb = int(self.phase_index[i]), int(self.phase_index[i + 1])
+        t_a, t_b, x_a = float(self.t[i]), float(self.t[i + 1]), self.x[:, i]
+        if pa == pb:
+            return [(self._phases[pa], t_a, x_a, t_b - t_a)]
+        t_s = float(self.phase_starts[pb])
+        left = self._phases[pa]
+        x_s = state_at(left, t_a, x_a, t_s - t_a)
+        if left.event is not None and left.next_by_event == pb and left.event_name in self.events:
+            x_s = left.on_event(x_s)
+        return [(left, t_a, x_a, t_s - t_a), (self._phases[pb], t_s, x_s, t_b - t_s)]
 
     def _holding_force_max(self):
         """Largest holding force [N] while the brake holds the drum, or None."""

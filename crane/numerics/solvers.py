@@ -15,7 +15,8 @@ import math
 
 import numpy as np
 
-from crane.params.errors import CraneInputError, check_positive
+from crane.numerics.rk4_stability import ray_limit
+from crane.params.errors import CraneInputError, check_in_range, check_positive
 from crane.physics.liftoff import LiftoffModel
 from crane.physics.model import CraneModel, check_choice, drum_stop_estimate
 from crane.numerics.results import Result
@@ -46,21 +47,94 @@ def default_t_end(params, case):
 
 #: Most output samples a run may ask for (a memory guard for typos in dt).
 MAX_SAMPLES = 2_000_000
+#: Longest run [s]: the ring-down of any crane is over long before.
+MAX_T_END = 3600.0
+#: Samples per period of the fastest oscillation: the peaks between samples are then found on
+#: the solution (the exact solver) or by its cubic Hermite interpolant, within 1e-3 of the
+#: oscillation's amplitude ((ω dt)⁴/384 at ω dt = 2π/8).
+SAMPLES_PER_PERIOD = 8
+#: The options of method "scipy" and the solve_ivp methods it accepts.
+SCIPY_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
 
 
 def time_grid(t_end, dt):
-    """Output times 0, dt, ..., n dt with n = round(t_end/dt) [s]."""
-    t_end = check_positive("t_end", t_end, "s")
-    dt = check_positive("dt", dt, "s")
-    n = int(round(t_end / dt))
-    if n < 1 or n > MAX_SAMPLES:
-        raise CraneInputError(
-            f"dt must give between 1 and {MAX_SAMPLES} steps up to t_end = {t_end} s, got dt = {dt} s"
-        )
-    return dt * np.arange(n + 1)
+    """Output times 0, dt, 2 dt, ... and t_end itself [s] (the last step is shorter if dt does not divide t_end).
+
+    Examples
+    --------
+    >>> time_grid(3.0, 1.25).tolist()
+    [0.0, 1.25, 2.5, 3.0]
+    """
+    t_end = check_in_range("t_end (end of the run)", t_end, "s", 1e-6, MAX_T_END)
+    dt = check_positive("dt (output step)", dt, "s")
+    n = math.floor(t_end / dt * (1 + 1e-12))
+    if n > MAX_SAMPLES:
+        raise CraneInputError(f"dt (output step) must give at most {MAX_SAMPLES} steps up to t_end = "
+                              f"{t_end:g} s, got dt = {dt:g} s; use dt >= {t_end / MAX_SAMPLES:.3g} s")
+    grid = dt * np.arange(n + 1)
+    if t_end - grid[-1] > 1e-9 * dt:
+        grid = np.append(grid, t_end)
+    else:
+        grid[-1] = t_end
+    return grid
 
 
-def run_model(model, method="exact", t_end=None, dt=1e-3, **options):
+def check_step(phases, method, dt):
+    """Refuse an output step too coarse for the run, or an RK4 step beyond its stability limit.
+
+    Parameters
+    ----------
+    phases : tuple of Phase
+    method : str
+    dt : float
+        Output step (and RK4 step) [s].
+
+    Raises
+    ------
+    CraneInputError
+        If dt exceeds 1/:data:`SAMPLES_PER_PERIOD` of the period of the fastest
+        oscillation of any phase (its peaks would fall between the samples), or,
+        for ``"rk4"``, the largest step with |R(hλ)| <= 1 for every eigenvalue λ
+        of every phase (:func:`crane.numerics.rk4_stability.ray_limit`): beyond it
+        RK4's solution grows without bound.
+    """
+    lams = np.concatenate([np.linalg.eigvals(phase.A) for phase in phases])
+    omega = float(np.abs(lams.imag).max())
+    if omega > 0.0:
+        period = 2.0 * math.pi / omega
+        limit = period / SAMPLES_PER_PERIOD
+        if dt > limit * (1.0 + 1e-9):
+            raise CraneInputError(
+                f"dt = {dt * 1e3:.4g} ms is too coarse for the fastest oscillation of this run "
+                f"({omega / (2 * math.pi):.4g} Hz, period {period * 1e3:.4g} ms): its peaks would fall "
+                f"between the samples; use dt <= {limit * 1e3:.4g} ms ({SAMPLES_PER_PERIOD} samples a period)")
+    if method == "rk4":
+        h_limit = min(ray_limit(lam) for lam in lams)
+        if dt > h_limit:
+            stiffest = float(np.abs(lams).max()) / (2 * math.pi)
+            raise CraneInputError(
+                f"dt = {dt * 1e3:.4g} ms is beyond RK4's stability limit for these parameters, "
+                f"h <= {h_limit * 1e3:.4g} ms (stiffest mode |λ|/2π = {stiffest:.4g} Hz): its solution "
+                f"would grow without bound; use dt <= {h_limit * 1e3:.4g} ms, or method 'exact'")
+
+
+def check_scipy_options(options):
+    """The options of method ``"scipy"`` checked: ``rtol`` in [1e-13, 1e-2], ``atol`` in [0, 1e-3] m,
+    ``ivp_method`` one of :data:`SCIPY_METHODS`; returns them as floats and a name."""
+    unknown = sorted(set(options) - {"rtol", "atol", "ivp_method"})
+    if unknown:
+        raise CraneInputError(f"unknown option {unknown[0]!r} for method 'scipy'; valid: rtol, atol, ivp_method")
+    checked = dict(options)
+    if "rtol" in options:
+        checked["rtol"] = check_in_range("rtol (relative tolerance)", options["rtol"], "-", 1e-13, 1e-2)
+    if "atol" in options:
+        checked["atol"] = check_in_range("atol (absolute tolerance)", options["atol"], "m", 0.0, 1e-3)
+    if "ivp_method" in options:
+        check_choice("ivp_method", options["ivp_method"], SCIPY_METHODS)
+    return checked
+
+
+def run_model(model, method="exact", t_end=None, dt=1e-3, allow_coarse=False, **options):
     """Solve a model phase by phase on a uniform output grid.
 
     Parameters
@@ -71,22 +145,36 @@ def run_model(model, method="exact", t_end=None, dt=1e-3, **options):
     t_end : float, optional
         End of the run [s]; default by case (:func:`default_t_end`).
     dt : float
-        Output step [s]; also the fixed step of ``"rk4"``.
+        Output step [s]; also the fixed step of ``"rk4"``. The run ends at
+        ``t_end`` exactly (a last, shorter step where dt does not divide it).
+    allow_coarse : bool
+        Solve even where :func:`check_step` refuses dt (too coarse for the
+        fastest oscillation, or beyond RK4's stability limit): for the
+        notebooks' demonstration of an unstable RK4 step, which says so on screen.
     **options
-        For ``"scipy"``: ``rtol``, ``atol``, ``ivp_method``.
+        For ``"scipy"``: ``rtol``, ``atol``, ``ivp_method`` (:func:`check_scipy_options`).
 
     Returns
     -------
     Result
+
+    Raises
+    ------
+    CraneInputError
+        A bad choice or option, a step refused by :func:`check_step`, or a
+        solution that is not finite (it names the time and the method).
     """
     check_choice("method", method, tuple(METHODS))
     if options and method != "scipy":
         raise CraneInputError(f"options {sorted(options)} apply only to method 'scipy'")
+    options = check_scipy_options(options)
     run_phase = METHODS[method]
     t_end = default_t_end(model.params, model.case) if t_end is None else t_end
     grid = time_grid(t_end, dt)
-    t_end = grid[-1]
+    dt, t_end = float(dt), grid[-1]
     phases = model.phases()
+    if not allow_coarse:
+        check_step(phases, method, dt)
     x = model.initial_state()
     t0, events, starts = 0.0, {}, [math.nan] * len(phases)
     chunks, index, times = [], [], []
@@ -110,10 +198,18 @@ def run_model(model, method="exact", t_end=None, dt=1e-3, **options):
         else:
             k = None
     X = np.concatenate(chunks, axis=1)
-    return Result(model, method, np.concatenate(times), X, np.concatenate(index), starts, events, phases)
+    t = np.concatenate(times)
+    bad = ~np.all(np.isfinite(X), axis=0)
+    if bad.any() and not allow_coarse:
+        raise CraneInputError(
+            f"the {method} solution is not finite from t = {t[np.argmax(bad)]:.4g} s: these parameters "
+            f"are beyond what the solver can follow; bring them back towards Table 1 (see "
+            f"crane.params.parameters.RANGES) or use method 'exact'")
+    return Result(model, method, t, X, np.concatenate(index), starts, events, phases)
 
 
-def solve(params, case="lifting", *, variant="paper", method="exact", t_end=None, dt=1e-3, **options):
+def solve(params, case="lifting", *, variant="paper", method="exact", t_end=None, dt=1e-3, allow_coarse=False,
+          **options):
     """Simulate one case for one parameter set.
 
     Parameters
@@ -130,7 +226,10 @@ def solve(params, case="lifting", *, variant="paper", method="exact", t_end=None
     t_end : float, optional
         End of the run [s].
     dt : float
-        Output step (and RK4 step) [s].
+        Output step (and RK4 step) [s]; refused where too coarse for the run
+        or beyond RK4's stability limit (:func:`check_step`).
+    allow_coarse : bool
+        Solve with such a step anyway (demonstrations only).
 
     Returns
     -------
@@ -147,4 +246,4 @@ def solve(params, case="lifting", *, variant="paper", method="exact", t_end=None
         model = LiftoffModel(params, **options.pop("liftoff", {}))
     else:
         model = CraneModel(params, case, variant)
-    return run_model(model, method=method, t_end=t_end, dt=dt, **options)
+    return run_model(model, method=method, t_end=t_end, dt=dt, allow_coarse=allow_coarse, **options)

@@ -37,6 +37,53 @@ FIELDS = {
     "g": ("gravitational acceleration", "m/s^2", False),
 }
 
+#: Where the model means something, per field [SI unit of FIELDS]: (smallest, largest).
+#: Wide enough for any bridge crane, from a laboratory model (Table 1: a 250 kg load) to a
+#: foundry crane, and narrow enough that every solver stays finite. A value outside is an input
+#: error, named with its range (the API, the command line and the sliders alike).
+RANGES = {
+    "m1": (1.0, 1e6),         # reduced girder mass: 1 kg .. 1000 t
+    "m2": (1.0, 1e6),         # load: 1 kg .. 1000 t
+    "m3_lifting": (1.0, 1e7),  # drive reduced to the rope (rotating parts times i², large)
+    "m3_braking": (1.0, 1e7),
+    "c1": (1e3, 1e10),        # girder: 1 kN/m (a rubber band) .. 10 GN/m (stiffer than any girder)
+    "c_ue": (1e3, 1e10),      # rope: likewise
+    "b1": (0.0, 1e7),         # damping: none .. far beyond critical for any of the masses above
+    "b2": (0.0, 1e7),
+    "F_din": (0.0, 1e7),      # dynamic drive force: 0 .. 10 MN
+    "F_k": (1.0, 1e8),        # brake force: 1 N .. 100 MN
+    "T": (0.01, 60.0),        # acceleration time: 10 ms .. 1 min
+    "t_k": (0.01, 60.0),      # braking time
+    "v_diz": (1e-3, 5.0),     # hoisting speed: 1 mm/s .. 5 m/s (the fastest hoists: about 2 m/s)
+    "H": (0.1, 200.0),        # lifting height
+    "l": (0.01, 200.0),       # rope length
+    "g": (0.1, 30.0),         # gravity: any planet a crane might stand on
+}
+
+
+def check_field(name, value):
+    """``float(value)`` if the field's value is finite and within :data:`RANGES`, else raise.
+
+    The message names the parameter, its meaning, the value, the unit and the range.
+
+    Examples
+    --------
+    >>> check_field("m2", 250)
+    250.0
+    >>> check_field("m2", 1e-300)
+    Traceback (most recent call last):
+    ...
+    crane.params.errors.CraneInputError: m2 (load mass) must be between 1 and 1e+06 kg, got 1e-300 kg
+    """
+    meaning, unit, zero_ok = FIELDS[name]
+    value = check_positive(f"{name} ({meaning})", value, unit, allow_zero=zero_ok)
+    low, high = RANGES[name]
+    if not low <= value <= high:
+        raise CraneInputError(f"{name} ({meaning}) must be between {low:g} and {high:g} {unit}, "
+                              f"got {value:g} {unit}")
+    return value
+
+
 @dataclass(frozen=True)
 class Slider:
     """One slider of :meth:`CraneParameters.varied`: the field it sets, its SI unit and range.
@@ -132,14 +179,16 @@ def vary(params, **sliders):
     out["F_din"] = np.where(drive, (v / T) * (m2 + p.drive_inertia), p.F_din)
     brake = (t_k != p.t_k) | (v != p.v_diz) | (m2 != p.m2)
     out["F_k"] = np.where(brake, m2 * p.g + (v / t_k) * (m2 + p.brake_inertia), p.F_k)
-    for name in ("c_ue", "b2", "F_din", "F_k"):
-        meaning, unit, zero_ok = FIELDS[name]
+    for name in FIELDS:
         a = out[name]
-        bad = ~np.isfinite(a) | ((a < 0) if zero_ok else (a <= 0))
+        low, high = RANGES[name]
+        bad = ~np.isfinite(a) | (a < low) | (a > high)
         if bad.any():
+            meaning, unit, _ = FIELDS[name]
+            given = name in (SLIDERS[s].field for s in arrays)
             raise CraneInputError(
-                f"{name} ({meaning}) must be a finite number {'>= 0' if zero_ok else '> 0'} {unit}, "
-                f"got {float(a[bad].flat[0])!r} {unit} from the slider rules")
+                f"{name} ({meaning}) must be between {low:g} and {high:g} {unit}, got "
+                f"{float(a[bad].flat[0]):g} {unit}" + ("" if given else " from the slider rules"))
     return out
 
 
@@ -152,8 +201,8 @@ class CraneParameters:
     ``b2`` [N s/m], ``F_din`` [N], ``F_k`` [N], ``T`` [s], ``t_k`` [s],
     ``v_diz`` [m/s], ``H`` [m], ``l`` [m], ``g`` [m/s^2].
 
-    Construction rejects non-finite values, non-positive masses, stiffnesses,
-    forces, times and lengths, and negative damping, with a
+    Construction rejects non-finite values and values outside the field's
+    range (:data:`RANGES`: where the model means something), with a
     :class:`~crane.params.errors.CraneInputError` naming the parameter, the value,
     the unit and what is allowed. The rope length must not exceed the
     lifting height (the load hangs above the ground).
@@ -183,9 +232,8 @@ class CraneParameters:
     g: float = 9.81
 
     def __post_init__(self):
-        for name, (meaning, unit, zero_ok) in FIELDS.items():
-            value = check_positive(f"{name} ({meaning})", getattr(self, name), unit, allow_zero=zero_ok)
-            object.__setattr__(self, name, value)
+        for name in FIELDS:
+            object.__setattr__(self, name, check_field(name, getattr(self, name)))
         if self.l > self.H:
             raise CraneInputError(
                 f"l (initial rope length) must be <= H = {self.H} m (the load hangs above "
