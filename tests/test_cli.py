@@ -119,4 +119,4 @@ def test_standards_command(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["standards", "--speed", "-1"])
     assert exc.value.code == 2
-    assert "--speed must be a finite number >= 0 m/s, got '-1'" in capsys.readouterr().err
+    assert "--speed must be a finite number between 0 and 5 m/s, got '-1'" in capsys.readouterr().err

@@ -174,7 +174,7 @@ def test_creep_speed_is_required_only_where_needed(drive_class):
 def test_creep_speed_above_maximum_speed_is_refused():
     with pytest.raises(CraneInputError, match=r"creep_speed must not exceed .* 0.2 m/s > speed 0.14 m/s"):
         std.en13001_phi2(0.14, "HC2", "HD2", creep_speed=0.2)
-    with pytest.raises(CraneInputError, match=r"creep_speed must be a finite number >= 0 m/s, got -0.1 m/s"):
+    with pytest.raises(CraneInputError, match=r"creep_speed must be a finite number between 0 and 5 m/s, got -0.1 m/s"):
         std.en13001_phi2(0.14, "HC2", "HD2", creep_speed=-0.1)
 
 
@@ -294,11 +294,11 @@ def test_factor_dispatches_by_name_and_alias():
 @pytest.mark.parametrize(
     "call, message",
     [
-        (lambda: std.en13001_phi2(-1.0, "HC2"), "speed must be a finite number >= 0 m/s, got -1.0 m/s"),
-        (lambda: std.fem1001_psi(float("nan")), "speed must be a finite number >= 0 m/s, got nan m/s"),
-        (lambda: std.cmaa70_factor(float("inf")), "speed must be a finite number >= 0 m/s, got inf m/s"),
-        (lambda: std.din15018_psi([0.1, -2.0], "H1"), "speed must be a finite number >= 0 m/s, got -2.0 m/s"),
-        (lambda: std.fem1001_psi("fast"), "speed must be a finite number >= 0 m/s, got 'fast'"),
+        (lambda: std.en13001_phi2(-1.0, "HC2"), "speed must be a finite number between 0 and 5 m/s, got -1.0 m/s"),
+        (lambda: std.fem1001_psi(float("nan")), "speed must be a finite number between 0 and 5 m/s, got nan m/s"),
+        (lambda: std.cmaa70_factor(float("inf")), "speed must be a finite number between 0 and 5 m/s, got inf m/s"),
+        (lambda: std.din15018_psi([0.1, -2.0], "H1"), "speed must be a finite number between 0 and 5 m/s, got -2.0 m/s"),
+        (lambda: std.fem1001_psi("fast"), "speed must be a finite number between 0 and 5 m/s, got 'fast'"),
         (lambda: std.en13001_phi2(0.14, "HC7"), "unknown EN 13001-2 hoisting class 'HC7'; valid: HC1, HC2, HC3, HC4"),
         (lambda: std.din15018_psi(0.14, "H5"), "unknown DIN 15018-1 hoisting class 'H5'; valid: H1, H2, H3, H4"),
         (lambda: std.fem1001_psi(0.14, "tower"), "unknown FEM 1.001 crane type 'tower'; valid: bridge, jib"),
@@ -346,7 +346,7 @@ def test_dynamic_factors_drive_class_and_bad_input():
         std.dynamic_factors(0.14, drive_class="HD3")
     with pytest.raises(CraneInputError, match=r"speed must be a single finite number >= 0 m/s, got an array"):
         std.dynamic_factors([0.1, 0.2])
-    with pytest.raises(CraneInputError, match=r"^speed must be a finite number >= 0 m/s, got -1.0 m/s$"):
+    with pytest.raises(CraneInputError, match=r"^speed must be a finite number between 0 and 5 m/s, got -1.0 m/s$"):
         std.dynamic_factors(-1.0)
 
 

@@ -27,6 +27,7 @@ import numpy as np
 import pandas as pd
 
 from crane.params.errors import CraneInputError, DataFileError
+from crane.params.parameters import RANGES
 from crane.params.table1 import DATA_DIR
 
 #: The coefficient table shipped with the workbook.
@@ -278,17 +279,22 @@ def _check_deflection_ranges(rows, path):
 # ---------------------------------------------------------------- input checks
 
 
-def _as_nonnegative(value, name, unit):
-    """Return ``value`` as a float array if every element is finite and >= 0."""
+def _as_nonnegative(value, name, unit, high=None):
+    """Return ``value`` as a float array if every element is finite, >= 0 and (if given) <= high."""
+    bound = ">= 0" if high is None else f"between 0 and {high:g}"
     try:
         array = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise CraneInputError(f"{name} must be a finite number >= 0 {unit}, got {value!r}") from None
-    bad = ~np.isfinite(array) | (array < 0)
+        raise CraneInputError(f"{name} must be a finite number {bound} {unit}, got {value!r}") from None
+    bad = ~np.isfinite(array) | (array < 0) | ((array > high) if high is not None else False)
     if np.any(bad):
         first = float(array[bad].flat[0])
-        raise CraneInputError(f"{name} must be a finite number >= 0 {unit}, got {first!r} {unit}")
+        raise CraneInputError(f"{name} must be a finite number {bound} {unit}, got {first!r} {unit}")
     return array
+
+
+#: Fastest hoisting speed the codes are evaluated at [m/s]: the model's range of v_diz.
+MAX_SPEED = RANGES["v_diz"][1]
 
 
 def _out(array):
@@ -432,7 +438,7 @@ def characteristic_hoisting_speed(max_speed, drive_class="HD1", creep_speed=None
     >>> print(f"{characteristic_hoisting_speed(0.14, 'HD4'):.3f}")
     0.070
     """
-    max_speed = _as_nonnegative(max_speed, "speed", "m/s")
+    max_speed = _as_nonnegative(max_speed, "speed", "m/s", MAX_SPEED)
     drive_class = _check_drive_class(drive_class)
     if creep_speed is None:
         if drive_class in CREEP_DRIVE_CLASSES:
@@ -441,7 +447,7 @@ def characteristic_hoisting_speed(max_speed, drive_class="HD1", creep_speed=None
                 f"v_h = v_h,cs (the steady creep hoisting speed); pass creep_speed in m/s"
             )
     else:
-        creep_speed = _as_nonnegative(creep_speed, "creep_speed", "m/s")
+        creep_speed = _as_nonnegative(creep_speed, "creep_speed", "m/s", MAX_SPEED)
         creep, top = np.broadcast_arrays(creep_speed, max_speed)
         too_fast = creep > top
         if np.any(too_fast):
@@ -654,7 +660,7 @@ def fem1001_psi(speed, crane_type="bridge", rows=None):
     >>> print(f"{fem1001_psi(0.5):.2f}")
     1.30
     """
-    speed = _as_nonnegative(speed, "speed", "m/s")
+    speed = _as_nonnegative(speed, "speed", "m/s", MAX_SPEED)
     row = _find_row(rows, FEM_1001, crane_type)
     return _out(_evaluate(row, speed))
 
@@ -714,7 +720,7 @@ def cmaa70_factor(speed, service_class="A-F", rows=None):
     >>> print(f"{cmaa70_factor(0.6):.2f}")
     1.50
     """
-    speed = _as_nonnegative(speed, "speed", "m/s")
+    speed = _as_nonnegative(speed, "speed", "m/s", MAX_SPEED)
     row = _find_row(rows, CMAA_70, service_class)
     return _out(_evaluate(row, speed))
 
@@ -754,7 +760,7 @@ def cmaa70_hoist_load_factor(speed, service_class="A-F", rows=None):
     >>> print(f"{cmaa70_hoist_load_factor(0.14):.2f}")
     0.15
     """
-    speed = _as_nonnegative(speed, "speed", "m/s")
+    speed = _as_nonnegative(speed, "speed", "m/s", MAX_SPEED)
     row = _find_row(rows, CMAA_70, service_class)
     return _out(_evaluate(row, speed) - row.intercept)
 
@@ -816,7 +822,7 @@ def din15018_psi(speed, hoisting_class, speed_cap=None, rows=None):
     >>> print(f"{din15018_psi(0.14, 'H2'):.5f}")
     1.23696
     """
-    speed = _as_nonnegative(speed, "speed", "m/s")
+    speed = _as_nonnegative(speed, "speed", "m/s", MAX_SPEED)
     row = _find_row(rows, DIN_15018, hoisting_class)
     if speed_cap is not None:
         speed_cap = float(_as_nonnegative(speed_cap, "speed_cap", "m/min"))
@@ -958,7 +964,7 @@ def dynamic_factors(speed, drive_class="HD1", creep_speed=None, rows=None):
         raise CraneInputError(
             f"speed must be a single finite number >= 0 m/s, got an array of shape {np.shape(speed)}"
         )
-    speed = float(_as_nonnegative(speed, "speed", "m/s"))
+    speed = float(_as_nonnegative(speed, "speed", "m/s", MAX_SPEED))
     drive_class = _check_drive_class(drive_class)
     rows = load_standards() if rows is None else rows
     records = []
@@ -1007,7 +1013,7 @@ def where_1_15_comes_from(speed=PAPER_HOISTING_SPEED, target=PAPER_DYNAMIC_FACTO
     >>> print(where_1_15_comes_from()["CMAA 70"].split(";")[0])
     minimum HLF 0.15 gives 1 + HLF = 1.15 for hoisting speeds up to 30.0 ft/min = 0.152 m/s
     """
-    speed = float(_as_nonnegative(speed, "speed", "m/s"))
+    speed = float(_as_nonnegative(speed, "speed", "m/s", MAX_SPEED))
     rows = load_standards() if rows is None else rows
     by_code = {code: [r for r in rows if r.code == code] for code in CODES}
     return {

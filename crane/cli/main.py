@@ -9,13 +9,14 @@ value, the unit and what is allowed.
 import argparse
 import json
 import math
+import os
 import sys
 from pathlib import Path
 
 from crane.cli import standards as cli_standards
-from crane.figures.exports import safe_path
+from crane.figures.exports import open_new, safe_path
 from crane.numerics.solvers import solve
-from crane.params.errors import CraneInputError
+from crane.params.errors import CraneInputError, DataFileError
 from crane.params.parameters import FIELDS, CraneParameters
 
 #: Paper symbols accepted by ``--set`` and the parameter field each sets.
@@ -100,6 +101,8 @@ def parameters_from_args(args):
         if field is None:
             raise CraneInputError(f"--set: unknown parameter {name!r}; valid: m3, {', '.join(SET_NAMES)}")
         unit = FIELDS[field][1]
+        if field in overrides:
+            raise CraneInputError(f"--set {name} is given twice; give each parameter once")
         try:
             overrides[field] = float(text)
         except ValueError:
@@ -126,7 +129,7 @@ def _print_params(as_json):
     p = CraneParameters.from_table1()
     values, derived = p.as_dict(), p.derived()
     if as_json:
-        print(json.dumps({"parameters": values, "derived": derived}, indent=2))
+        print(json.dumps({"parameters": values, "derived": derived}, indent=2, allow_nan=False))
         return
     units = {"Q": "N", "f_st": "m", "q1_static": "m", "rope_EA": "N", "J_d": "kg", "J_k": "kg"}
     print("Table 1 in SI (Q = m2*g)")
@@ -171,16 +174,17 @@ def _simulate(args):
     params = parameters_from_args(args)
     options = {"liftoff": {"drive": args.drive or "speed"}} if args.case == "liftoff" else {}
     variant = "rope-loaded" if args.case == "liftoff" else (args.variant or "paper")
-    csv_path = safe_path(args.csv, overwrite=args.force, option="--csv") if args.csv else None
+    csv_path = safe_path(args.csv, overwrite=args.force, option="--csv") if args.csv is not None else None
     result = solve(params, args.case, variant=variant, method=args.method,
                    t_end=args.t_end, dt=args.dt, **options)
     data = summary_json(result)
     text = {**data, "load_height_min_m": result.summary.load_height_min_m,
             "holding_force_max_N": result.summary.holding_force_max_N}
-    if csv_path is not None:
-        result.frame.to_csv(csv_path)
+    if csv_path is not None:   # created now, exclusively: a file that appeared meanwhile is kept
+        with open_new(csv_path, overwrite=args.force, option="--csv") as handle:
+            result.frame.to_csv(handle)
     if args.json:
-        print(json.dumps(data, indent=2))
+        print(json.dumps(data, indent=2, allow_nan=False))
     else:
         _print_summary(text)
         if csv_path is not None:
@@ -189,25 +193,46 @@ def _simulate(args):
 
 
 def main(argv=None):
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status.
+
+    0: done. 2: an input the workbook cannot use (a value out of range, a file that
+    cannot be read or written, ...), in one line on stderr. 1: an unexpected failure,
+    in one line with the advice to report it. No traceback reaches the user.
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        if args.command == "params":
-            _print_params(args.json)
-            return 0
-        if args.command == "simulate":
-            return _simulate(args)
-        if args.command == "figures":
-            from crane.figures.report import write_report_figures  # Matplotlib only for this command
-
-            formats = [f.strip() for f in args.format.split(",") if f.strip()]
-            for path in write_report_figures(Path(args.out), formats, overwrite=args.force):
-                print(path)
-            return 0
-        if args.command == "standards":
-            return cli_standards.run(args)
-    except CraneInputError as exc:
+        return _run(parser, args)
+    except (CraneInputError, DataFileError) as exc:
         print(f"python -m crane: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:   # `python -m crane ... | head`: the reader has gone
+        sys.stdout = open(os.devnull, "w")
+        return 0
+    except OSError as exc:
+        where = f" {exc.filename}" if exc.filename else ""
+        print(f"python -m crane: error: cannot use{where}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # noqa: BLE001 - the last line of defence: one line, no traceback
+        print(f"python -m crane: internal error: {type(exc).__name__}: {exc}; please report it with the "
+              "command that gave it (the issues of crane-dynamics)", file=sys.stderr)
+        return 1
+
+
+def _run(parser, args):
+    if args.command == "params":
+        _print_params(args.json)
+        return 0
+    if args.command == "simulate":
+        return _simulate(args)
+    if args.command == "figures":
+        from crane.figures.report import write_report_figures  # Matplotlib only for this command
+
+        formats = [f.strip() for f in args.format.split(",") if f.strip()]
+        out = Path(args.out) if args.out.strip() else None
+        for path in write_report_figures(out, formats, overwrite=args.force):
+            print(path)
+        return 0
+    if args.command == "standards":
+        return cli_standards.run(args)
     parser.error(f"unknown command {args.command!r}")  # pragma: no cover

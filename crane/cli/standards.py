@@ -9,7 +9,7 @@ No side effects on import.
 import argparse
 import json
 
-from crane.analysis.standards import DRIVE_CLASSES, dynamic_factors
+from crane.analysis.standards import DRIVE_CLASSES, MAX_SPEED, dynamic_factors
 
 
 def _speed(option):
@@ -19,8 +19,9 @@ def _speed(option):
             value = float(text)
         except ValueError:
             value = float("nan")
-        if not (value >= 0 and value != float("inf")):
-            raise argparse.ArgumentTypeError(f"{option} must be a finite number >= 0 m/s, got {text!r}")
+        if not 0 <= value <= MAX_SPEED:
+            raise argparse.ArgumentTypeError(
+                f"{option} must be a finite number between 0 and {MAX_SPEED:g} m/s, got {text!r}")
         return value
     return convert
 
@@ -85,7 +86,7 @@ def run(args):
              "formula": r["formula"], "source": r["source"]}
             for r in table.to_dict("records")
         ]
-        print(json.dumps({"speed_m_s": float(args.speed), "factors": factors}))
+        print(json.dumps({"speed_m_s": float(args.speed), "factors": factors}, allow_nan=False))
     else:
         print(format_table(table, args.speed, args.drive_class.strip().upper()))
     return 0

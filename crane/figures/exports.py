@@ -7,17 +7,36 @@ from crane.params.parameters import FIELDS
 
 
 def safe_path(path, *, overwrite=False, option="path"):
-    """Return ``Path(path)`` if it may be written, else raise CraneInputError.
+    """Return ``Path(path)`` if a file may be written there, else raise CraneInputError.
 
-    An existing file is refused unless ``overwrite`` is true; the parent
-    folder must exist.
+    An empty name, a folder, or a missing parent folder is refused; an
+    existing file too unless ``overwrite`` is true. The file itself is
+    created only when written (:func:`open_new`), so that one that appears in
+    the meantime is kept.
     """
+    if path is None or not str(path).strip():
+        raise CraneInputError(f"{option} needs a file name, got {str(path)!r}")
     path = Path(path)
+    if path.is_dir():
+        raise CraneInputError(f"{option}: {path} is a folder; give a file name")
     if path.exists() and not overwrite:
         raise CraneInputError(f"{option}: {path} exists; refusing to overwrite it (use --force)")
-    if not path.parent.exists():
+    if not path.parent.is_dir():
         raise CraneInputError(f"{option}: folder {path.parent} does not exist")
     return path
+
+
+def open_new(path, *, overwrite=False, binary=False, option="path"):
+    """Open ``path`` for writing: created exclusively (mode ``"x"``) unless ``overwrite``.
+
+    A file that appeared since :func:`safe_path` checked is kept: CraneInputError.
+    """
+    mode = ("w" if overwrite else "x") + ("b" if binary else "")
+    try:
+        return open(path, mode, **({} if binary else {"encoding": "utf-8", "newline": ""}))
+    except FileExistsError:
+        raise CraneInputError(f"{option}: {path} was created while this ran; keeping it "
+                              "(run again with --force to replace it)") from None
 
 
 def unique_path(folder, stem, suffix):
@@ -29,6 +48,22 @@ def unique_path(folder, stem, suffix):
         candidate = folder / f"{stem}-{n}{suffix}"
         n += 1
     return candidate
+
+
+def open_unique(folder, stem, suffix, binary=False):
+    """(path, handle) of a file created exclusively as ``stem``, ``stem-2``, ... ``suffix`` in folder.
+
+    The first free name is taken at the moment of creation (mode ``"x"``), so
+    two exports never write to one file and none replaces a file that exists.
+    """
+    folder = Path(folder)
+    n = 1
+    while True:
+        path = folder / (f"{stem}{suffix}" if n == 1 else f"{stem}-{n}{suffix}")
+        try:
+            return path, open(path, "xb" if binary else "x", **({} if binary else {"encoding": "utf-8", "newline": ""}))
+        except FileExistsError:
+            n += 1
 
 
 def parameter_stem(case, **values):
@@ -164,13 +199,14 @@ def export_figure(fig, folder, stem, parameters, formats=("png", "pdf", "svg"), 
     for fmt in formats:
         if fmt not in FIGURE_FORMATS:
             raise CraneInputError(f"unknown figure format {fmt!r}; valid: {', '.join(FIGURE_FORMATS)}")
-        path = unique_path(folder, stem, f".{fmt}")
-        fig.savefig(path, format=fmt, metadata=figure_metadata(fmt, title, parameters),
-                    bbox_inches="tight", **FIGURE_FORMATS[fmt])
+        path, handle = open_unique(folder, stem, f".{fmt}", binary=True)
+        with handle:
+            fig.savefig(handle, format=fmt, metadata=figure_metadata(fmt, title, parameters),
+                        bbox_inches="tight", **FIGURE_FORMATS[fmt])
         written.append(path)
     if frame is not None:
-        path = unique_path(folder, stem, ".csv")
-        with open(path, "x", encoding="utf-8", newline="") as handle:  # "x": never overwrite
+        path, handle = open_unique(folder, stem, ".csv")
+        with handle:
             handle.write(f"# {title}\n")
             for name, value in parameters.items():
                 handle.write(header_line(name, value) + "\n")

@@ -26,7 +26,7 @@ from crane.analysis.stress import (SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER, SIG
                        paper_stress_comparison)
 from crane.params.errors import CraneInputError
 from crane.figures import schematics
-from crane.figures.exports import FIGURE_FORMATS, figure_metadata
+from crane.figures.exports import FIGURE_FORMATS, figure_metadata, open_new
 from crane.params.parameters import CraneParameters
 from crane.figures.plotting import label, screen
 from crane.numerics.solvers import solve
@@ -244,6 +244,8 @@ def write_report_figures(out_dir: Path, formats: list[str], overwrite: bool = Fa
         ``out_dir`` being a file.
     """
     formats = check_formats(formats)
+    if out_dir is None or not str(out_dir).strip():
+        raise CraneInputError("--out needs a folder name, got ''")
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise CraneInputError(f"--out: {out_dir} is a file, not a folder")
@@ -263,6 +265,7 @@ def write_report_figures(out_dir: Path, formats: list[str], overwrite: bool = Fa
         fig = Figure(figsize=size, layout="constrained")
         meta = draw(fig, runs)
         for fmt, path in zip(formats, paths):
-            fig.savefig(path, format=fmt, metadata=figure_metadata(fmt, title, meta), **FIGURE_FORMATS[fmt])
+            with open_new(path, overwrite=overwrite, binary=True, option="--out") as handle:
+                fig.savefig(handle, format=fmt, metadata=figure_metadata(fmt, title, meta), **FIGURE_FORMATS[fmt])
             written.append(path)
     return written

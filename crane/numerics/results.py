@@ -194,14 +194,7 @@ class Result:
     @cached_property
     def qdd(self):
         """Accelerations [m/s^2] from each sample's phase equations."""
-        out = np.empty_like(self.qd)
-        for k, phase in enumerate(self._phases):
-            sel = self.phase_index == k
-            if sel.any():
-                t = self.t[sel]
-                b = phase.forcing @ np.vstack([np.ones_like(t), t, t * t])
-                out[:, sel] = (phase.A @ self.x[:, sel] + b)[3:]
-        return out
+        return _accelerations(self._phases, self.t, self.x, self.phase_index)
 
     @property
     def q1(self):
@@ -318,13 +311,29 @@ class Result:
         return energy_balance(self)
 
 
+def _accelerations(phases, t, x, index):
+    """q̈ [m/s^2] of states x (6, n) at times t in the phases ``index``: the last rows of A x + b(t)."""
+    out = np.empty((3, len(t)))
+    for k, phase in enumerate(phases):
+        sel = index == k
+        if sel.any():
+            ts = t[sel]
+            b = phase.forcing @ np.vstack([np.ones_like(ts), ts, ts * ts])
+            out[:, sel] = (phase.A @ x[:, sel] + b)[3:]
+    return out
+
+
 def energy_balance(result):
     """Energy balance of a solution [J]: work in = ΔE_k + ΔE_p + dissipated.
 
     The generalized force on q3 (F_p lifting, −F_k lowering; the brake's
     holding force does no work, q̇3 = 0) does the work
     W = ∫ Q3 q̇3 dt; the dissipation function (22) gives the rate
-    b1 q̇1² + b2 q̇2². Integrals by the cumulative Simpson rule on the samples.
+    b1 q̇1² + b2 q̇2². Integrals by the cumulative Simpson rule on the samples,
+    phase by phase (Simpson does not cross a kink). For the exact solver the
+    state at each phase switch between two samples (the drum stop, lift-off, T)
+    is added to both phases' pieces, so that an event early in a step costs
+    no accuracy.
 
     Returns
     -------
@@ -335,32 +344,74 @@ def energy_balance(result):
     """
     import pandas as pd  # pandas only when a frame is asked for: `import crane` stays light
 
-    model, t = result.model, result.t
-    kinetic, potential = model.energy(result.q, result.qd)
-    Q3 = model.sign * result.hoist_force
-    power_in = Q3 * result.qd[2]
-    loss = model.dissipation_power(result.qd)
-    work = _cumulative(power_in, t, result)
-    dissipated = _cumulative(loss, t, result)
+    model = result.model
+    t, x, index, keep = _with_switch_states(result)
+    q, qd = x[:3], x[3:]
+    qdd = _accelerations(result._phases, t, x, index)
+    kinetic, potential = model.energy(q, qd)
+    power_in = model.sign * model.hoist_force(q, qd, qdd) * qd[2]
+    loss = model.dissipation_power(qd)
+    work = _cumulative(power_in, t, index)[keep]
+    dissipated = _cumulative(loss, t, index)[keep]
+    kinetic, potential = kinetic[keep], potential[keep]
     frame = pd.DataFrame({
         "kinetic_J": kinetic - kinetic[0],
         "potential_J": potential - potential[0],
         "dissipated_J": dissipated,
         "work_J": work,
-    }, index=pd.Index(t, name="t_s"))
+    }, index=pd.Index(result.t, name="t_s"))
     frame["residual_J"] = frame["work_J"] - frame[["kinetic_J", "potential_J", "dissipated_J"]].sum(axis=1)
     return frame
 
 
-def _cumulative(rate, t, result):
-    """∫ rate dt from 0, piecewise over phases (Simpson does not cross a kink)."""
+def _with_switch_states(result):
+    """(t, x, phase index, positions of the samples): the samples, and for the exact solver
+    the exact state at each phase switch between two samples, once for each side of it, with
+    the states halfway to the samples on either side."""
+    t, x, index = result.t, result.x, result.phase_index
+    if result.method != "exact":
+        return t, x, index, np.arange(len(t))
+    extra_t, extra_x, extra_i, after = [], [], [], []
+    for i in np.flatnonzero(np.diff(index)):
+        pieces = result._pieces(int(i))
+        (left, t_a, x_a, width), (right, t_s, x_s, rest) = pieces
+        tiny = 1e-9 * (width + rest)
+        if width <= tiny:        # the switch falls on sample i (T on the grid): the next phase starts there
+            extra_t.append(t_a); extra_x.append(x_s); extra_i.append(index[i + 1]); after.append(i)
+            continue
+        # each side's end and middle: Simpson's rule then holds on the parts of the step too
+        extra_t += [t_a + width / 2, t_s]
+        extra_x += [state_at(left, t_a, x_a, width / 2), state_at(left, t_a, x_a, width)]
+        extra_i += [index[i], index[i]]
+        after += [i, i]
+        if rest > tiny:
+            extra_t += [t_s, t_s + rest / 2]
+            extra_x += [x_s, state_at(right, t_s, x_s, rest / 2)]
+            extra_i += [index[i + 1], index[i + 1]]
+            after += [i, i]
+    if not extra_t:
+        return t, x, index, np.arange(len(t))
+    at = np.searchsorted(np.arange(len(t)), np.array(after), side="right")
+    t_all = np.insert(t, at, extra_t)
+    x_all = np.insert(x, at, np.array(extra_x).T, axis=1)
+    i_all = np.insert(index, at, extra_i)
+    keep = np.arange(len(t)) + np.searchsorted(at, np.arange(len(t)), side="right")
+    return t_all, x_all, i_all, keep
+
+
+def _cumulative(rate, t, index):
+    """∫ rate dt from 0, piecewise over phases (Simpson does not cross a kink).
+
+    A piece that starts where the last one ended (the same time: a switch state) starts
+    from there; otherwise it takes the last sample of the piece before as its start.
+    """
     out = np.zeros_like(rate)
     offset = 0.0
-    boundaries = np.flatnonzero(np.diff(result.phase_index)) + 1
+    boundaries = np.flatnonzero(np.diff(index)) + 1
     edges = [0, *boundaries.tolist(), len(t)]
     for a, b in zip(edges[:-1], edges[1:]):
-        # include the previous sample so each piece joins the last
-        start = max(a - 1, 0)
+        joined = a > 0 and t[a] == t[a - 1]
+        start = a if (a == 0 or joined) else a - 1
         seg_t, seg_r = t[start:b], rate[start:b]
         if len(seg_t) >= 3:
             part = cumulative_simpson(seg_r, x=seg_t, initial=0.0)

@@ -15,26 +15,26 @@ import math
 import numpy as np
 
 from crane.params.errors import CraneInputError, check_array, check_positive
-from crane.params.table1 import TABLE1_CSV, load_table1
+from crane.params.table1 import SI_UNITS, TABLE1_CSV, load_table1
 
-#: What each field is, its SI unit and whether zero is allowed (damping only).
+#: What each field is, its SI unit (that of its Table 1 symbol) and whether zero is allowed.
 FIELDS = {
-    "m1": ("reduced girder and trolley mass", "kg", False),
-    "m2": ("load mass", "kg", False),
-    "m3_lifting": ("mechanism mass reduced to the rope, lifting", "kg", False),
-    "m3_braking": ("mechanism mass reduced to the rope, braking", "kg", False),
-    "c1": ("girder stiffness", "N/m", False),
-    "c_ue": ("rope stiffness", "N/m", False),
-    "b1": ("girder damping", "N s/m", True),
-    "b2": ("rope damping", "N s/m", True),
-    "F_din": ("dynamic part of the drive force", "N", True),
-    "F_k": ("brake force", "N", False),
-    "T": ("acceleration time", "s", False),
-    "t_k": ("braking time", "s", False),
-    "v_diz": ("hoisting speed", "m/s", False),
-    "H": ("lifting height", "m", False),
-    "l": ("initial rope length", "m", False),
-    "g": ("gravitational acceleration", "m/s^2", False),
+    "m1": ("reduced girder and trolley mass", SI_UNITS["m1"], False),
+    "m2": ("load mass", SI_UNITS["m2"], False),
+    "m3_lifting": ("mechanism mass reduced to the rope, lifting", SI_UNITS["m3"], False),
+    "m3_braking": ("mechanism mass reduced to the rope, braking", SI_UNITS["m3"], False),
+    "c1": ("girder stiffness", SI_UNITS["c1"], False),
+    "c_ue": ("rope stiffness", SI_UNITS["c_ue"], False),
+    "b1": ("girder damping", SI_UNITS["b1"], True),
+    "b2": ("rope damping", SI_UNITS["b2"], True),
+    "F_din": ("dynamic part of the drive force", SI_UNITS["F_din"], True),
+    "F_k": ("brake force", SI_UNITS["F_k"], False),
+    "T": ("acceleration time", SI_UNITS["T"], False),
+    "t_k": ("braking time", SI_UNITS["t_k"], False),
+    "v_diz": ("hoisting speed", SI_UNITS["v_diz"], False),
+    "H": ("lifting height", SI_UNITS["H"], False),
+    "l": ("initial rope length", SI_UNITS["l"], False),
+    "g": ("gravitational acceleration", SI_UNITS["g"], False),
 }
 
 #: Where the model means something, per field [SI unit of FIELDS]: (smallest, largest).
@@ -179,16 +179,16 @@ def vary(params, **sliders):
     out["F_din"] = np.where(drive, (v / T) * (m2 + p.drive_inertia), p.F_din)
     brake = (t_k != p.t_k) | (v != p.v_diz) | (m2 != p.m2)
     out["F_k"] = np.where(brake, m2 * p.g + (v / t_k) * (m2 + p.brake_inertia), p.F_k)
-    for name in FIELDS:
+    given = [SLIDERS[s].field for s in arrays]
+    for name in given + [f for f in FIELDS if f not in given]:   # the inputs first, then what follows
         a = out[name]
         low, high = RANGES[name]
         bad = ~np.isfinite(a) | (a < low) | (a > high)
         if bad.any():
             meaning, unit, _ = FIELDS[name]
-            given = name in (SLIDERS[s].field for s in arrays)
             raise CraneInputError(
                 f"{name} ({meaning}) must be between {low:g} and {high:g} {unit}, got "
-                f"{float(a[bad].flat[0]):g} {unit}" + ("" if given else " from the slider rules"))
+                f"{float(a[bad].flat[0]):g} {unit}" + ("" if name in given else " from the slider rules"))
     return out
 
 

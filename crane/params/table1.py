@@ -17,6 +17,13 @@ DATA_DIR = resources.files("crane") / "data"
 TABLE1_CSV = DATA_DIR / "table1.csv"
 
 REQUIRED_COLUMNS = ("symbol", "value", "unit", "meaning", "case")
+
+#: The SI unit (the dimension) of each symbol of Table 1: a row in another dimension is refused.
+SI_UNITS = {
+    "m1": "kg", "m2": "kg", "m3": "kg", "H": "m", "l": "m", "Q": "N", "F_din": "N", "F_k": "N",
+    "c1": "N/m", "c_ue": "N/m", "b1": "N s/m", "b2": "N s/m", "T": "s", "t_k": "s",
+    "v_diz": "m/s", "g": "m/s^2",
+}
 CASES = ("", "lifting", "braking")
 
 
@@ -38,14 +45,22 @@ def read_table1(path=TABLE1_CSV):
     Raises
     ------
     DataFileError
-        Missing file or column, empty value, non-number, non-finite number,
-        unknown unit or case, a symbol given twice for the same case.
+        Missing file or column, text not in UTF-8 (a byte-order mark is fine),
+        empty value, non-number, non-finite number, unknown unit, a unit of
+        another dimension than the symbol's (:data:`SI_UNITS`), unknown case, a
+        symbol given twice for the same case.
     """
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        raw_bytes = path.read_bytes()
     except OSError as exc:
         raise DataFileError(f"{path}: cannot read the data file ({exc.strerror})") from None
+    try:
+        text = raw_bytes.decode("utf-8-sig")   # UTF-8, with or without a byte-order mark
+    except UnicodeDecodeError as exc:
+        line = raw_bytes[: exc.start].count(b"\n") + 1
+        raise DataFileError(f"{path}, line {line}: not UTF-8 text (byte {raw_bytes[exc.start]:#04x}); "
+                            "save the file as UTF-8") from None
     reader = csv.DictReader(text.splitlines())
     header = reader.fieldnames or []
     missing = [c for c in REQUIRED_COLUMNS if c not in header]
@@ -73,6 +88,11 @@ def read_table1(path=TABLE1_CSV):
             raise DataFileError(
                 f"{where}: unknown unit {unit!r} for {symbol}; known: {', '.join(TO_SI)}"
             )
+        expected = SI_UNITS.get(symbol)
+        if expected is not None and SI_UNIT[unit] != expected:
+            fitting = ", ".join(u for u in TO_SI if SI_UNIT[u] == expected)
+            raise DataFileError(f"{where}: {symbol} is in {expected}, not in {SI_UNIT[unit]}: unit {unit!r} "
+                                f"does not fit; use one of {fitting}")
         case = raw["case"].strip()
         if case not in CASES:
             raise DataFileError(f"{where}: unknown case {case!r} for {symbol}; allowed: lifting, braking or empty")
