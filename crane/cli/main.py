@@ -153,7 +153,8 @@ def _print_summary(data):
     if s["case"] == "braking":
         stop = s["drum_stop_s"]
         lines.append("  drum stops at                   " + (f"{stop:10.4f} s" if stop is not None else "   not within the run"))
-    if s.get("load_height_min_m") is not None and s["load_height_min_m"] < 0:
+    # a load resting on the ground (lift-off) sits at 0 up to round-off: warn from 0.5 mm down
+    if s.get("load_height_min_m") is not None and s["load_height_min_m"] < -0.5e-3:
         lines.append(f"  warning: the load goes {-s['load_height_min_m'] * 1e3:.0f} mm below the ground "
                      f"in this run (lifting height H too small for it)")
     if s.get("holding_force_max_N") is not None and s["holding_force_max_N"] > s["parameters"]["F_k"]:
