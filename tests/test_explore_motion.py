@@ -172,6 +172,42 @@ def test_lifting_explorer_physics(table1):
         assert len(ex.update_times_ms) == 8  # one per slider or toggle change
 
 
+@pytest.mark.parametrize("length", [0.25, 1.5, 1.9, 1.95, 2.0])
+@pytest.mark.parametrize("load", [25.0, 250.0, 1000.0])
+def test_lifting_clearance_tells_a_hanging_load_from_one_on_the_floor(table1, length, load):
+    q = table1.varied(rope_length=length, load=load)
+    run = solve(q, "lifting", t_end=default_t_end(q, "lifting"))
+    c = am.lifting_clearance(run)
+    assert c["start_m"] == pytest.approx(q.H - q.l - q.f_st - q.q1_static, rel=1e-12, abs=1e-15)
+    assert c["lowest_m"] == run.summary.load_height_min_m <= c["start_m"]
+    assert c["hangs"] == (c["lowest_m"] > 0)
+    # the longest rope that lets the load hang: the start height is zero there (stretch ∝ l, eq. 3)
+    at = table1.varied(load=load).with_values(l=c["rope_max_m"], c_ue=q.c_ue * q.l / c["rope_max_m"])
+    assert at.H - at.l - at.f_st - at.q1_static == pytest.approx(0.0, abs=1e-12)
+    if c["hangs"]:
+        assert c["rope_advice_m"] is None
+    else:
+        advised = table1.varied(rope_length=c["rope_advice_m"], load=load)
+        fixed = am.lifting_clearance(solve(advised, "lifting", t_end=default_t_end(advised, "lifting")))
+        assert fixed["hangs"] and c["rope_advice_m"] == pytest.approx(1.95)
+    # Table 1's 2 m lifting height: only the longest rope puts the load on the floor
+    assert c["hangs"] == (length < 2.0)
+
+
+def test_lifting_explorer_flags_a_load_on_the_floor(table1):
+    with explorer(nm.LiftingExplorer) as ex:
+        assert "below the floor" not in ex.readout.value and "0.495 m" in ex.readout.value
+        for variant in ("paper", "rope-loaded"):
+            ex.variant.value = variant
+            quiet_set(ex, rope_length=2.0)
+            text = ex.readout.value
+            assert "color:#c00'>the load starts 6.5 mm below the floor" in text, text
+            assert "lift-off (notebook 08)" in text and "shorten the rope to 1.95 m" in text
+            quiet_set(ex, rope_length=1.95)
+            assert "below the floor" not in ex.readout.value
+        quiet_set(ex, rope_length=1.5)
+
+
 def test_unknown_slider_is_refused():
     with pytest.raises(CraneInputError, match="valid: T, rope_length, load, speed"):
         nm.LiftingExplorer(t_k=2.0)

@@ -358,6 +358,61 @@ def lifting_step_estimate(params):
             "t_peak_s": math.pi / w_d}
 
 
+def rope_factor_rigid_girder_damped(params):
+    r"""Rope factor of a speed-driven lift-off with a rigid girder and a damped rope [-].
+
+    The closed form :func:`crane.physics.liftoff.rope_factor_rigid_girder`
+    (1.714 with Table 1) needs a rigid girder *and* an undamped rope. This is
+    the same lift-off with the rope's damper b2 kept (the girder still rigid,
+    c1 -> ∞).
+
+    Parameters
+    ----------
+    params : CraneParameters
+        Uses m2 [kg], c_ue [N/m], b2 [N s/m], v_diz [m/s], g [m/s^2].
+
+    Returns
+    -------
+    float
+        :math:`\psi_{rope} = 1 + \frac{v}{g}\sqrt{\frac{c_{ue}}{m_2}}\,
+        \exp\Big(-\frac{\zeta_2}{\sqrt{1-\zeta_2^2}}
+        \arctan\frac{\sqrt{1-\zeta_2^2}}{\zeta_2}\Big)`,
+        :math:`\zeta_2 = b_2/(2\sqrt{c_{ue} m_2})` [-]; b2 = 0 gives the undamped form.
+
+    Notes
+    -----
+    My derivation (docs/model-notes.md, "Lift-off from the ground"). The drum reels in
+    at v from t = 0, so the rope's stretch is x = v t − y (y the load's rise)
+    and S = c_ue x + b2 ẋ. On the ground S = c_ue v t + b2 v until S = m2 g;
+    the load lifts off at rest. After that, with e = S − m2 g and
+    m2 ÿ = e, ė = c_ue (v − ẏ) − (b2/m2) e, so
+
+    .. math:: m_2\ddot e + b_2\dot e + c_{ue} e = 0,\qquad e(0) = 0,\quad \dot e(0) = c_{ue} v,
+
+    :math:`e = (c_{ue} v/\omega_d)\,e^{-\sigma t}\sin\omega_d t`
+    (σ = b2/(2 m2), ω_d = ω_n √(1 − ζ2²), ω_n = √(c_ue/m2)). Its first
+    maximum, where tan ω_d t = √(1 − ζ2²)/ζ2, is the largest:
+    :math:`e_{max} = v\sqrt{c_{ue} m_2}\,e^{-\sigma t^*}`, and
+    ψ_rope = 1 + e_max/(m2 g). Needs an underdamped rope (ζ2 < 1) and
+    b2 v < m2 g (:func:`liftoff_jerk_speed`).
+
+    Examples
+    --------
+    >>> round(rope_factor_rigid_girder_damped(CraneParameters.from_table1()), 4)
+    1.5752
+    >>> p = CraneParameters.from_table1().with_values(b2=0.0)
+    >>> round(rope_factor_rigid_girder_damped(p), 4) == round(rope_factor_rigid_girder(p), 4)
+    True
+    """
+    p = params
+    zeta = float(damping_ratio(p.b2, p.m2, p.c_ue))
+    if not 0.0 <= zeta < 1.0:
+        raise CraneInputError(f"the rope must be underdamped (ζ2 < 1), got ζ2 = {zeta:g}")
+    root = math.sqrt(1.0 - zeta**2)
+    decay = math.exp(-zeta / root * math.atan2(root, zeta))
+    return 1.0 + p.v_diz * math.sqrt(p.c_ue / p.m2) / p.g * decay
+
+
 def characteristic_deflection(params):
     """Displacement of the hoist load under its weight from girder and rope [m].
 
@@ -388,7 +443,9 @@ def paper_claim_numbers(params=None):
         ``psi_paper_implied`` = σ_u/(σ/ϑ) [-]; the model's ``psi_lifting``,
         ``psi_braking``, ``psi_rope_lifting``, lift-off ``psi_liftoff_speed``,
         ``psi_rope_liftoff_speed``, ``psi_liftoff_force``,
-        ``psi_rope_liftoff_force``, ``psi_rope_rigid_girder`` (closed form);
+        ``psi_rope_liftoff_force``, ``psi_rope_rigid_girder`` (closed form,
+        rigid girder, undamped rope), ``psi_rope_rigid_girder_damped`` (the
+        same with the rope's damping, :func:`rope_factor_rigid_girder_damped`);
         ``ratio_paper`` = σ_u/σ_k, ``ratio_model`` = q1,max lifting/braking;
         ``sigma_k_model`` [Pa] (braking on the scale calibrated at σ_u);
         ``sigma_static_model`` = σ_u/ψ_lifting [Pa] (the load's static stress
@@ -420,6 +477,7 @@ def paper_claim_numbers(params=None):
         "psi_liftoff_force": cases.loc["liftoff_force", "psi_girder"],
         "psi_rope_liftoff_force": cases.loc["liftoff_force", "psi_rope"],
         "psi_rope_rigid_girder": rope_factor_rigid_girder(p),
+        "psi_rope_rigid_girder_damped": rope_factor_rigid_girder_damped(p),
         "ratio_paper": cmp["ratio_paper"], "ratio_model": cmp["ratio_model"],
         "sigma_k_model": cmp["sigma_braking_model_Pa"],
         "sigma_static_model": SIGMA_LIFTING_PAPER / cmp["psi_lifting"],

@@ -6,7 +6,8 @@
   (:func:`girder_stress`), the masses behind the drum stop
   (:func:`braking_masses`) and the own-weight hypothesis (:func:`own_weight_offset`).
 - The floor under a lowering load: :func:`ground_clearance`,
-  :func:`ground_advice`, :func:`braking_height`.
+  :func:`ground_advice`, :func:`braking_height`; under a load about to be
+  lifted: :func:`lifting_clearance`.
 
 No plotting here; the explorers are in :mod:`crane.notebook.motion`.
 """
@@ -242,6 +243,62 @@ def ground_advice(result, specs=None):
         if value >= specs[name].min:
             advice.append((name, value))
     return advice
+
+
+def lifting_clearance(result, specs=None):
+    r"""Whether the load of a lifting run hangs above the floor, as the paper's start assumes.
+
+    The paper's lifting case, eqs. (23)-(24), starts with the load hanging at
+    rest on the stretched rope. The load hangs at
+    :math:`y_2(0) = H - l - f_{st} - q_{1st}` above the floor (eqs. 18-19,
+    the static stretches included; H, floor to the rope's upper end, is not a
+    slider of the lifting case and stays Table 1's 2 m). A rope as long as H,
+    or nearly, puts the load on the floor: it would rest there, and its
+    start would be a lift-off from the ground (:mod:`crane.physics.liftoff`,
+    notebook 08), not the hanging start the equations describe.
+
+    Parameters
+    ----------
+    result : Result
+        A lifting run.
+    specs : dict, optional
+        Slider ranges and steps (default :data:`GROUND_SLIDERS`).
+
+    Returns
+    -------
+    dict
+        ``start_m``: :math:`y_2(0)` [m]; ``lowest_m``: the lowest load
+        height of the run [m] (the girder's overshoot lowers the load a
+        little before the drum lifts it); ``hangs``: True if the load stays
+        above the floor all the run; ``rope_max_m``: the longest rope that
+        lets this load hang free [m],
+        :math:`l_{max} = (H - q_{1st})/(1 + f_{st}/l)` (under the slider
+        rule the rope's stretch f_st grows in proportion to l, eq. 3);
+        ``rope_advice_m``: that length rounded down to the rope slider's
+        grid, None if the load hangs or the length is below the slider's
+        range.
+
+    Examples
+    --------
+    >>> p = CraneParameters.from_table1()
+    >>> c = lifting_clearance(solve(p.varied(rope_length=2.0), "lifting"))
+    >>> round(c["start_m"] * 1e3, 1), c["hangs"], round(c["rope_max_m"], 4), c["rope_advice_m"]
+    (-6.5, False, 1.9935, 1.95)
+    """
+    specs = specs or GROUND_SLIDERS
+    p, s = result.params, result.summary
+    start = p.H - p.l - p.f_st - p.q1_static
+    lowest = float(s.load_height_min_m)
+    hangs = start > 0 and lowest > 0
+    rope_max = (p.H - p.q1_static) / (1.0 + p.f_st / p.l)
+    advice = None
+    if not hangs:
+        value = _on_grid(rope_max, specs["rope_length"], up=False)
+        if value >= specs["rope_length"].min:
+            # the grid value must clear the floor itself (strictly below rope_max)
+            advice = value if value < rope_max else round(value - specs["rope_length"].step, 10)
+    return {"start_m": start, "lowest_m": lowest, "hangs": hangs, "rope_max_m": rope_max,
+            "rope_advice_m": advice}
 
 
 @lru_cache(maxsize=None)

@@ -127,8 +127,9 @@ class FactorBars(LectureFigure):
     paper's model) and lift-off with a speed and a force drive (rope-loaded
     extension): the girder factor ψ = q1,max/q1st and the rope factor
     ψ_rope = S_max/(m2 g), with the paper's ϑ = 1.15 and the closed form of a
-    speed-driven lift-off with a rigid girder (1.714) for comparison. No
-    sliders; the export bar writes the figure and the table of factors.
+    speed-driven lift-off with a rigid girder and an undamped rope (1.714) for
+    comparison. No sliders; the export bar writes the figure and the table of
+    factors.
 
     Attributes
     ----------

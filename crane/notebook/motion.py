@@ -4,7 +4,9 @@
 - :class:`LiftingExplorer`: eqs. (23)-(24), the girder deflection q1(t) (the
   paper's Fig. 5), the rope force S(t), rope elongation q2, drum speed and
   travel; sliders T, rope length, load, speed and a toggle between the paper's
-  model and the rope-loaded extension.
+  model and the rope-loaded extension. The readout says, in red, when the
+  rope is so long that the load would start on the floor
+  (:func:`crane.analysis.motion.lifting_clearance`).
 - :class:`BrakingExplorer`: eqs. (27)-(28), q1(t) (the paper's Fig. 6), the
   drum stop and the brake holding it; sliders t_k, rope length, load, speed
   and the lifting height H (the floor under the load:
@@ -29,8 +31,8 @@ from matplotlib.ticker import MaxNLocator
 import numpy as np
 
 from crane.analysis.motion import (RK4_STEPS_MS, RK4_WINDOW_S, braking_height, braking_masses, convergence,
-                                   girder_stress, ground_advice, ground_clearance, lifting_reference_peak,
-                                   rk4_versus_exact)
+                                   girder_stress, ground_advice, ground_clearance, lifting_clearance,
+                                   lifting_reference_peak, rk4_versus_exact)
 from crane.analysis.stress import SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER
 from crane.figures.plotting import fit_y, label, live_figure, screen
 from crane.figures.report import ZOOM_S
@@ -248,6 +250,12 @@ class LiftingExplorer(MotionExplorer):
     ``static_line``, ``peak_marker``, ``S_line``, ``q2_line``, ``q3dot_line``,
     ``q3_line``; ``result`` is the current :class:`~crane.numerics.results.Result`.
 
+    The floor. The paper's start has the load hanging on the rope. With
+    Table 1's lifting height H = 2 m a rope of nearly 2 m puts the load on
+    the floor (its static stretch included); the readout then says so in red,
+    and which rope length lets it hang (:func:`floor_text`,
+    :func:`crane.analysis.motion.lifting_clearance`).
+
     Examples
     --------
     ``LiftingExplorer(T=1.0).widget`` in a notebook cell shows it;
@@ -285,6 +293,20 @@ class LiftingExplorer(MotionExplorer):
         """Drum speed q̇3 at t = T [m/s] (the drive has then stopped accelerating)."""
         return float(np.interp(result.params.T, result.t, result.x[5]))
 
+    def floor_text(self, result):
+        """Readout of the load's height above the floor at the start (HTML), in red if it does not hang free."""
+        c = lifting_clearance(result)
+        text = (f"{c['start_m']:.3f} m <small>(y<sub>2</sub>(0) = H − l − f<sub>st</sub> − q<sub>1st</sub>, "
+                f"H = {result.params.H:g} m)</small>")
+        if c["hangs"]:
+            return text
+        where = (f"starts {-c['start_m'] * MM:.1f} mm below the floor" if c["start_m"] <= 0 else
+                 f"dips {-c['lowest_m'] * MM:.1f} mm below the floor")
+        change = ("" if c["rope_advice_m"] is None else
+                  f"; shorten the rope to {c['rope_advice_m']:.2f} m for the paper's start")
+        return (text + f" <span style='color:#c00'>the load {where}: it would rest on the ground, and the start "
+                f"would be a lift-off (notebook 08), not the paper's start with the load hanging{change}</span>")
+
     def readout_rows(self, result):
         p = result.params
         rows = self.common_rows(result)
@@ -292,6 +314,7 @@ class LiftingExplorer(MotionExplorer):
             ("dynamic drive force F<sub>din</sub> (eq. 8, slider rule)", f"{p.F_din * KN:.3f} kN"),
             ("drum speed at t = T", f"{self.drum_speed_after_start(result):.3f} m/s "
                                    f"<small>(nominal v = {p.v_diz:.2f} m/s)</small>"),
+            ("load above the floor at the start (eqs. 18-19)", self.floor_text(result)),
             ("model", VARIANT_LABELS[self.variant.value]),
         ]
         return rows

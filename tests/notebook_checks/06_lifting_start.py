@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from crane.analysis.motion import girder_stress
+from crane.analysis.motion import girder_stress, lifting_clearance
 from crane.numerics.rk4_stability import stiffest_mode
 from crane.physics.model import CraneModel
 from crane.params.parameters import CraneParameters
@@ -58,6 +58,13 @@ assert np.max(np.abs(S_long - S_ref)) > 1e-3  # kN
 assert np.max(S_long) > np.max(S_ref)          # a softer rope lets the load swing further
 assert np.max(np.abs(np.array(explorer.q2_line.get_ydata()) - q2_ref)) > 1e-3  # mm
 assert abs(np.max(S_long) - s_long.rope_force_max_N * 1e-3) < 2e-4
+# Try this 2: with Table 1's H = 2 m a 2 m rope puts the load on the floor, and the readout says so in red
+floor = lifting_clearance(explorer.result)
+assert not floor["hangs"] and floor["rope_advice_m"] == 1.95
+assert (f"the load starts {-floor['start_m'] * 1e3:.1f} mm below the floor" in explorer.readout.value
+        and "color:#c00" in explorer.readout.value)
+explorer.set(rope_length=1.95)
+assert "below the floor" not in explorer.readout.value
 explorer.set(rope_length=1.5)
 
 # -- a heavier load raises the static deflection: the static line moves -------------

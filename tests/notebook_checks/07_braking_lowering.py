@@ -197,7 +197,8 @@ for name, value in advice.items():  # each change alone brings the load back abo
 # Try this 4: double the speed sinks as far as doubling t_k
 explorer.set(t_k=1.0, speed=0.28)
 assert abs(ground_clearance(explorer.result)["lowest_m"] - c2["lowest_m"]) < 5e-4
-assert f"on Table 1's 2 m it would go {-c2['lowest_m']:.3f} m into the ground" in md
+assert f"the load ends **{-c2['lowest_m']:.3f} m below the ground**" in md
+assert "below the ground" in explorer.readout.value   # on Table 1's floor, as the answer says
 explorer.set(t_k=1.0, rope_length=1.5, load=250.0, speed=0.14, H=H0)
 
 print("median update time [ms]:", round(float(np.median(explorer.update_times_ms)), 1))

@@ -1,0 +1,175 @@
+"""The notebooks' text says what the package computes: every quoted number is checked.
+
+The registry is ``tests/notebook_claims.py``. For each notebook, every number of the model's kind
+in a markdown cell (a decimal number, or a whole number with a unit: mm, kN, Hz, s, MPa, %, ...)
+must be either
+
+* a **claim**: a snippet of the cell's text holding the number as printed, and a function that
+  recomputes it with the package (or by hand from the inputs); it must agree to the printed digits
+  (half a unit of the last digit), or satisfy the stated inequality; or
+* an **input**: a value the model is given (Table 1, the paper's own numbers, a slider setting a
+  question asks for, a code's coefficient), listed with the reason.
+
+So a sentence whose number the model no longer gives fails here, and so does a new number in the
+text that nobody tied to the code. No notebook is executed: the markdown is read from the files.
+"""
+import json
+import math
+import re
+from pathlib import Path
+
+import pytest
+
+import notebook_claims as registry
+
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOKS = {p.name[:2]: p for p in sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))}
+
+# -- what counts as a number of the model's kind --------------------------------------------
+#: A number: digits, optionally grouped by thousands (thin space, LaTeX \, or a space), optionally
+#: with decimals. Not part of a word or a name (HC4, EN 13001-2's "2" is whole and has no unit),
+#: not an exponent (10^{-15}) and not followed by more digits (file names, versions).
+NUMBER = re.compile(r"(?<![\w.^/{])(?<!\^\{-)(?<!\^\{−)"
+                    r"(\d{1,3}(?:(?:\\,|[\u2009\u202f ])\d{3})+(?!\d)|\d+)(\.\d+)?(?![\w.]*\d)(?!\.\d)")
+UNITS = (r"(?:mm|cm⁴|cm\^4|cm|kNs/cm|kN\s?s/cm|kN/cm|kN|N\s?s/m|N\s?s|N/m|N|Hz|rad/s|ms|m/s²|m/s|"
+         r"MPa/mm|MPa|GPa|kg|s/m|min/m|s|m|%|μm)")
+#: What may stand between a number and its unit in Markdown/LaTeX: spaces, $, \ , \,, \mathrm{, \text{, }.
+GAP = r"(?:\$|\\[ ,;]|\\mathrm\{|\\text\{|\}|\s|~)*"
+UNIT_AFTER = re.compile(GAP + "(" + UNITS + r")(?![A-Za-z])")
+
+
+def number_tokens(text):
+    """(start, end, number, unit) of each number of the model's kind in ``text``."""
+    for m in NUMBER.finditer(text):
+        unit = UNIT_AFTER.match(text, m.end())
+        if m.group(2) or unit:
+            yield m.start(), m.end(), m.group(0), (re.sub(r"\s", "", unit.group(1)) if unit else "")
+
+
+def as_float(printed):
+    """The printed number as a float ("10\\,714" -> 10714.0, "10^{-15}" -> 1e-15)."""
+    power = re.fullmatch(r"10\^\{?([-−]?\d+)\}?", printed)
+    if power:
+        return 10.0 ** int(power.group(1).replace("−", "-"))
+    return float(re.sub(r"\\,|[\u2009\u202f ]", "", printed))
+
+
+def decimals(printed):
+    return len(printed.split(".")[1]) if "." in printed else 0
+
+
+def markdown_cells(key):
+    nb = json.loads(NOTEBOOKS[key].read_text(encoding="utf-8"))
+    return {c["id"]: "".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown"}
+
+
+def locate(cells, cell, snippet):
+    """Start of the one occurrence of ``snippet`` in ``cell``; fails if it is not there exactly once."""
+    assert cell in cells, f"no markdown cell {cell!r}"
+    text = cells[cell]
+    assert text.count(snippet) == 1, f"cell {cell}: {snippet!r} occurs {text.count(snippet)} times"
+    return text.index(snippet)
+
+
+def claim_value(claim):
+    """The printed number of a claim: ``claim.value``, or the one number in its snippet."""
+    if claim.value is not None:
+        assert claim.value in claim.text, f"{claim.value!r} not in {claim.text!r}"
+        return claim.value
+    found = [t[2] for t in number_tokens(claim.text)] or re.findall(r"(?<![\w.^{])\d+(?:\.\d+)?", claim.text)
+    assert len(found) == 1, f"{claim.text!r}: say which number is claimed (value=...), found {found}"
+    return found[0]
+
+
+def claim_span(cells, claim):
+    start = locate(cells, claim.cell, claim.text)
+    value = claim_value(claim)
+    offset = claim.text.index(value)
+    return start + offset, start + offset + len(value)
+
+
+def check(claim):
+    """(ok, message) for one claim, recomputed."""
+    printed = claim_value(claim)
+    shown = as_float(printed)
+    got = float(claim.compute())
+    if claim.op == "=":
+        tol = claim.tol if claim.tol is not None else 0.5 * 10.0 ** -decimals(printed)
+        ok = abs(got - shown) <= tol * (1 + 1e-9) + 1e-12 * abs(shown)
+        want = f"{shown} ± {tol:g}"
+    elif claim.op == "<":
+        ok, want = got < shown, f"< {shown}"
+    elif claim.op == ">":
+        ok, want = got > shown, f"> {shown}"
+    elif claim.op == "order":   # printed as 10^k: the value lies within a factor of ten of it
+        ok, want = (got > 0 and abs(math.log10(got) - math.log10(shown)) <= 1.0), f"of the order {shown:g}"
+    else:
+        raise AssertionError(f"unknown op {claim.op!r}")
+    return ok, f"cell {claim.cell}: {claim.text!r} quotes {printed}, the package gives {got:.6g} (want {want})"
+
+
+KEYS = sorted(NOTEBOOKS)
+
+
+def test_every_notebook_has_a_registry():
+    assert sorted(registry.CLAIMS) == KEYS and sorted(registry.INPUTS) == KEYS
+
+
+@pytest.mark.parametrize("key", KEYS)
+def test_claims_are_in_the_text(key):
+    """Each claim's snippet is in its cell exactly once and holds the number claimed."""
+    cells = markdown_cells(key)
+    for claim in registry.CLAIMS[key]:
+        claim_span(cells, claim)
+    for item in registry.INPUTS[key]:
+        if isinstance(item, registry.Input):
+            locate(cells, item.cell, item.text)
+
+
+@pytest.mark.parametrize("key", KEYS)
+def test_claims_hold(key):
+    """Each quoted number is what the package computes, to the digits printed."""
+    wrong = [message for ok, message in map(check, registry.CLAIMS[key]) if not ok]
+    assert not wrong, "\n".join(wrong)
+
+
+@pytest.mark.parametrize("key", KEYS)
+def test_every_number_is_accounted_for(key):
+    """No number of the model's kind in the text is neither a claim nor an input."""
+    cells = markdown_cells(key)
+    spans = {}
+    for claim in registry.CLAIMS[key]:
+        spans.setdefault(claim.cell, []).append(claim_span(cells, claim))
+    values = set()
+    for item in registry.INPUTS[key]:
+        if isinstance(item, registry.Input):
+            start = locate(cells, item.cell, item.text)
+            spans.setdefault(item.cell, []).append((start, start + len(item.text)))
+        else:
+            values.add(re.sub(r"\s", "", item))
+    values |= {re.sub(r"\s", "", v) for v in registry.TABLE1_AND_PAPER}
+    loose = []
+    for cell, text in cells.items():
+        for start, end, number, unit in number_tokens(text):
+            if any(a <= start and end <= b for a, b in spans.get(cell, ())):
+                continue
+            if re.sub(r"\s", "", number + unit) in values:
+                continue
+            loose.append(f"cell {cell}: {number} {unit}  …{text[max(0, start - 40):end + 15]!r}…")
+    assert not loose, "numbers neither claimed nor listed as inputs:\n" + "\n".join(loose)
+
+
+def test_the_scanner_finds_numbers_of_the_model_kind():
+    found = [(n, u) for _, _, n, u in number_tokens(
+        r"$\psi = 1.473$, 2 kN, $250\ \mathrm{kg}$, 10\,714 kg, 10^{-15} mm, HC4, EN 13001-2, Fig. 5, 0.5 ms, "
+        r"e.g. `x_m_nk152.13kg_f0.493.png`, 3 %")]
+    assert found == [("1.473", ""), ("2", "kN"), ("250", "kg"), ("10\\,714", "kg"), ("0.5", "ms"), ("3", "%")]
+
+
+def test_a_changed_number_fails():
+    """The check is not vacuous: a claim whose printed number is changed in its last digit fails."""
+    claim = next(c for c in registry.CLAIMS["06"] if c.op == "=" and c.tol is None and "." in claim_value(c))
+    printed = claim_value(claim)
+    bumped = printed[:-1] + str((int(printed[-1]) + 2) % 10)
+    changed = registry.Claim(claim.cell, claim.text.replace(printed, bumped), claim.compute, value=bumped)
+    assert check(claim)[0] and not check(changed)[0]
