@@ -753,3 +753,137 @@ def find_chromium():
         return own if own.exists() else None
     except Exception:
         return None
+
+
+# -- drag latency: every repaint of a figure while a slider is dragged -----------------
+#: Installed (with :data:`INIT_SCRIPT`) by :func:`record_frames`: a checksum of
+#: the marked figure's canvas after each drawImage, so that a repaint that
+#: shows a new picture can be told from one that repeats the last picture.
+FRAMES_SCRIPT = r"""
+(() => {
+  const draw = CanvasRenderingContext2D.prototype.drawImage;
+  CanvasRenderingContext2D.prototype.drawImage = function (...args) {
+    const out = draw.apply(this, args);
+    const rec = window.__craneFrames;
+    if (rec && rec.figEl && this.canvas && rec.figEl.contains(this.canvas) && this.canvas.width > 0) {
+      const t = performance.now();
+      const px = new Uint32Array(this.getImageData(0, 0, this.canvas.width, this.canvas.height).data.buffer);
+      let h = 2166136261 >>> 0;
+      for (let i = 0; i < px.length; i += 3) h = Math.imul(h ^ px[i], 16777619) >>> 0;
+      rec.frames.push([t, h]);
+    }
+    return out;
+  };
+  const note = kind => () => { const rec = window.__craneFrames; if (rec) rec[kind].push(performance.now()); };
+  document.addEventListener('pointerdown', note('down'), true);
+  document.addEventListener('pointermove', note('moves'), true);
+  document.addEventListener('pointerup', note('up'), true);
+})();
+"""
+
+#: Marks the ``index``-th slider of the page (data-crane-test=slider) and the
+#: figure canvas of its explorer (data-crane-test=figure); returns their labels.
+MARK_INDEX_SCRIPT = r"""
+(index) => {
+  const sliders = [...document.querySelectorAll('.widget-slider')];
+  const slider = sliders[index];
+  if (!slider) return {error: 'no slider ' + index, count: sliders.length};
+  let box = slider.parentElement, fig = null;
+  while (box && !fig) { fig = box.querySelector('.jupyter-matplotlib-canvas-div'); box = box.parentElement; }
+  document.querySelectorAll('[data-crane-test]').forEach(e => e.removeAttribute('data-crane-test'));
+  slider.setAttribute('data-crane-test', 'slider');
+  if (fig) fig.setAttribute('data-crane-test', 'figure');
+  const label = (slider.querySelector('.widget-label') || {}).textContent || '';
+  return {label: label.trim(), figure: !!fig, count: sliders.length};
+}
+"""
+
+SLIDER_LABELS_SCRIPT = r"""
+() => [...document.querySelectorAll('.widget-slider')].map(s => ((s.querySelector('.widget-label') || {}).textContent || '').trim())
+"""
+
+
+def record_frames(context):
+    """Install :data:`FRAMES_SCRIPT` in every page of ``context`` opened afterwards."""
+    context.add_init_script(FRAMES_SCRIPT)
+
+
+def arm_frames(page):
+    """Start recording the marked figure's repaints and the pointer events."""
+    page.evaluate("(figEl) => { window.__craneFrames = {figEl, frames: [], down: [], moves: [], up: []}; }",
+                  page.locator("[data-crane-test=figure]").element_handle())
+
+
+def frames_quiet(page, quiet_s=0.4, timeout_s=10):
+    """Wait until the marked figure has not been repainted for ``quiet_s``; returns the record."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        rec = page.evaluate("(q) => { const r = window.__craneFrames; const last = r.frames.length ?"
+                            " r.frames[r.frames.length - 1][0] : Math.max(...r.up, 0);"
+                            " return performance.now() - last > q ? r : null; }", quiet_s * 1000)
+        if rec or time.monotonic() > deadline:
+            return rec or page.evaluate("() => { const r = window.__craneFrames; return {...r, figEl: null}; }")
+        time.sleep(0.05)
+
+
+def frame_stats(rec, before_hash=None):
+    """What one drag did to the figure, from a :func:`frames_quiet` record.
+
+    - ``first_ms``: release to the first repaint after it (the figure's
+      first reaction, as the issue measured it);
+    - ``final_ms``: the last input (the last pointer move or the release) to
+      the repaint that first showed the final picture (0 when it was shown
+      before the release);
+    - ``repaints``: repaints during the drag (down to up) that showed a new picture;
+    - ``identical_after``: repaints after the final picture that repeat it.
+    """
+    frames, up = rec["frames"], rec["up"][-1] if rec["up"] else None
+    down = rec["down"][0] if rec["down"] else None
+    last_input = max([*(rec["moves"] or [0]), up or 0])
+    changed, previous = [], before_hash
+    for t, h in frames:
+        if h != previous:
+            changed.append((t, h))
+        previous = h
+    final_hash = frames[-1][1] if frames else before_hash
+    final_t = next((t for t, h in reversed(changed) if h == final_hash), None)
+    after = [t for t, _ in frames if up is not None and t >= up]
+    return {
+        "first_ms": (after[0] - up) if after else None,
+        "final_ms": max(final_t - last_input, 0.0) if final_t is not None else 0.0,
+        "repaints": sum(1 for t, _ in changed if down is not None and down <= t <= (up or t)),
+        "frames": len(frames),
+        "identical_after": sum(1 for t, h in frames if final_t is not None and t > final_t and h == final_hash),
+        "drag_ms": (up - down) if up is not None and down is not None else None,
+        "final_hash": final_hash,
+    }
+
+
+def slow_drag_to(page, fraction, duration_s=1.0, steps=50):
+    """Drag the marked slider's handle to ``fraction`` of its track over ``duration_s``
+    (``steps`` mouse moves evenly spread), then release."""
+    handle = page.locator("[data-crane-test=slider] .noUi-handle").first
+    track = page.locator("[data-crane-test=slider] .noUi-target, [data-crane-test=slider] .slider").first
+    scroll_to_slider(page)
+    hb, tb = handle.bounding_box(), track.bounding_box()
+    x0, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
+    x1 = tb["x"] + fraction * tb["width"]
+    page.mouse.move(x0, y)
+    page.mouse.down()
+    start = time.monotonic()
+    for k in range(1, steps + 1):
+        page.mouse.move(x0 + (x1 - x0) * k / steps, y)
+        pause = start + duration_s * k / steps - time.monotonic()
+        if pause > 0:
+            time.sleep(pause)
+    page.mouse.up()
+
+
+def current_frame_hash(page):
+    """Checksum of the marked figure's canvas as it is now (as :data:`FRAMES_SCRIPT` computes it)."""
+    return page.evaluate(r"""() => {
+      const c = document.querySelector('[data-crane-test=figure] canvas');
+      const px = new Uint32Array(c.getContext('2d').getImageData(0, 0, c.width, c.height).data.buffer);
+      let h = 2166136261 >>> 0;
+      for (let i = 0; i < px.length; i += 3) h = Math.imul(h ^ px[i], 16777619) >>> 0;
+      return h; }""")

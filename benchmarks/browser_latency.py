@@ -1,0 +1,166 @@
+"""In-browser latency of the live figures: from the hand to the pixels, per slider (not a test).
+
+Opens notebooks in JupyterLab (Run All Cells) or on the lecture page (Voila,
+the ``lecture`` template) in headless Chromium, 1366 x 768, and drags every
+slider of every explorer with the mouse:
+
+- ``--drags`` quick drags (six mouse moves within a few ms, then the release);
+  per drag, ``final_ms`` is the time from the last input (move or release) to
+  the repaint that first shows the final picture, ``first_ms`` the time from
+  the release to the first repaint after it (the measure of issue 12);
+- one slow drag over one second (50 moves); ``repaints`` counts the
+  repaints during it that showed a new picture, ``settle_ms`` is the time
+  from the release to the final picture (no backlog: under 100 ms).
+
+Every repaint of the figure canvas is recorded in the page with a checksum of
+its pixels (``tests/browser_support.py``, ``FRAMES_SCRIPT``), so a repaint that
+repeats the last picture is counted apart (``identical_after``).
+
+Run::
+
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/browser_latency.py --notebooks 06 07
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/browser_latency.py --app voila --notebooks 06
+
+The servers run on a copy of notebooks/ and data/ in a temporary folder. The
+numbers depend on the machine's load: run nothing else meanwhile. Writes
+``test-output/browser/drag_latency_<app>.json`` and prints a Markdown table.
+"""
+import argparse
+import json
+from pathlib import Path
+import statistics
+import sys
+import tempfile
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests"))
+
+import browser_support as B  # noqa: E402
+
+FRACTIONS = (0.62, 0.30, 0.85, 0.15, 0.50, 0.72, 0.40, 0.93, 0.22, 0.58)
+LECTURE_TEMPLATE = ROOT / "share" / "jupyter" / "voila" / "templates" / "lecture"
+
+
+def percentile(values, q):
+    values = sorted(v for v in values if v is not None)
+    if not values:
+        return None
+    k = (len(values) - 1) * q / 100
+    lo, hi = int(k), min(int(k) + 1, len(values) - 1)
+    return values[lo] + (values[hi] - values[lo]) * (k - lo)
+
+
+def open_lab(page, server, notebook):
+    page.goto(f"{server.base}/lab/tree/{notebook}?token={server.token}")
+    page.locator(".jp-NotebookPanel").first.wait_for(timeout=60_000)
+    B.run_all_cells(page)
+    B.wait_kernel_idle(page, timeout_s=180)
+
+
+def wait_canvases(page, timeout_s=90):
+    B.poll(lambda: page.evaluate("() => { const c = [...document.querySelectorAll('.jupyter-matplotlib-canvas-div canvas')];"
+                                 " return c.length > 0 && c.every(x => x.width > 0); }"),
+           timeout_s, "the figures to be drawn", 0.3)
+    B.wait_figures_quiet(page, quiet_s=1.0, timeout_s=60)
+
+
+def measure_slider(page, index, drags, slow=True):
+    info = page.evaluate(B.MARK_INDEX_SCRIPT, index)
+    if not info.get("figure"):
+        return None
+    B.scroll_to_slider(page)
+    quick = []
+    for k in range(drags):
+        before = B.current_frame_hash(page)
+        B.arm_frames(page)
+        B.drag_slider_to(page, FRACTIONS[(k + index) % len(FRACTIONS)])
+        quick.append(B.frame_stats(B.frames_quiet(page), before))
+    out = {"label": info["label"], "quick": quick,
+           "median_ms": statistics.median(q["final_ms"] for q in quick),
+           "p95_ms": percentile([q["final_ms"] for q in quick], 95),
+           "first_median_ms": percentile([q["first_ms"] for q in quick], 50),
+           "first_max_ms": max((q["first_ms"] for q in quick if q["first_ms"] is not None), default=None),
+           "identical_after": sum(q["identical_after"] for q in quick)}
+    if slow:
+        before = B.current_frame_hash(page)
+        B.arm_frames(page)
+        last = FRACTIONS[(drags - 1 + index) % len(FRACTIONS)] if drags else 0.5
+        B.slow_drag_to(page, 0.1 if last > 0.5 else 0.9)  # across most of the track
+        s = B.frame_stats(B.frames_quiet(page), before)
+        out.update(slow_repaints=s["repaints"], slow_settle_ms=s["final_ms"], slow_drag_ms=s["drag_ms"])
+    return out
+
+
+def run_page(page, drags, only=None):
+    labels = page.evaluate(B.SLIDER_LABELS_SCRIPT)
+    rows = []
+    for index, label in enumerate(labels):
+        if only and not any(label.startswith(o) for o in only):
+            continue
+        row = measure_slider(page, index, drags)
+        if row:
+            rows.append(row)
+            print(f"  {row['label']:<40} median {row['median_ms']:7.1f} ms  p95 {row['p95_ms']:7.1f} ms  "
+                  f"first {row['first_median_ms'] or 0:6.1f} ms  repaints/1 s {row.get('slow_repaints')}  "
+                  f"settle {row.get('slow_settle_ms', 0):6.1f} ms  identical {row['identical_after']}", flush=True)
+    return rows
+
+
+def table(results):
+    lines = ["| notebook | slider | median [ms] | p95 [ms] | release to first repaint, median [ms] "
+             "| repaints in a 1 s drag | settle after a 1 s drag [ms] | identical repeats |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for nb, rows in results.items():
+        for r in rows:
+            lines.append(f"| {nb[:2]} | {r['label']} | {r['median_ms']:.0f} | {r['p95_ms']:.0f} | "
+                         f"{(r['first_median_ms'] or 0):.0f} | {r.get('slow_repaints', '')} | "
+                         f"{r.get('slow_settle_ms', 0):.0f} | {r['identical_after']} |")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--app", choices=("lab", "voila"), default="lab")
+    parser.add_argument("--notebooks", nargs="*", default=["06", "07"], help="number prefixes, e.g. 06 07")
+    parser.add_argument("--drags", type=int, default=6)
+    parser.add_argument("--only", nargs="*", help="slider label prefixes")
+    parser.add_argument("--out", default=str(ROOT / "test-output" / "browser"))
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    names = [p.name for p in sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+             if p.name[:2] in args.notebooks]
+    results = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        workbook = B.copy_workbook(tmp / "wb")
+        with B.launch_chromium(tmp / "profile", viewport=B.LAB_SCREEN) as context:
+            B.record_frames(context)
+            if args.app == "lab":
+                with B.jupyterlab(workbook, tmp / "home", out / "bench_jupyterlab.log") as server:
+                    for name in names:
+                        print(name, flush=True)
+                        page = context.new_page()
+                        open_lab(page, server, name)
+                        wait_canvases(page)
+                        results[name] = run_page(page, args.drags, args.only)
+                        page.evaluate("() => window.jupyterapp && 0")
+                        page.close()
+            else:
+                for name in names:
+                    print(name, flush=True)
+                    env = {"JUPYTER_PATH": str(LECTURE_TEMPLATE.parents[2])}
+                    with B.voila(workbook / name, tmp / f"home-{name}", out / "bench_voila.log",
+                                 extra=["--theme=light", "--template=lecture"], env=env) as server:
+                        page = context.new_page()
+                        page.goto(f"{server.base}/")
+                        wait_canvases(page, timeout_s=180)
+                        results[name] = run_page(page, args.drags, args.only)
+                        page.close()
+    (out / f"drag_latency_{args.app}.json").write_text(json.dumps(results, indent=2))
+    print(table(results))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
