@@ -120,3 +120,11 @@ def test_standards_command(capsys):
         main(["standards", "--speed", "-1"])
     assert exc.value.code == 2
     assert "--speed must be a finite number between 0 and 5 m/s, got '-1'" in capsys.readouterr().err
+
+
+def test_the_benchmark_finds_the_notebooks(tmp_path):
+    """The notebook timing runs the repository's nine notebooks, and says None, not 0 s, without them."""
+    from crane.cli.bench import NOTEBOOKS, notebooks
+
+    assert len(sorted(NOTEBOOKS.glob("[0-9][0-9]_*.ipynb"))) == 9
+    assert notebooks(tmp_path) is None

@@ -127,15 +127,25 @@ def slider(changes=50, seed=0):
     return float(np.median(times)), float(np.percentile(times, 95)), float(np.median(full))
 
 
-def notebooks():
-    """Time [s] to execute every notebook from a fresh kernel, one after another."""
+#: The repository's notebooks (crane/cli/bench.py -> the repository root); absent in an installed wheel.
+NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
+
+
+def notebooks(folder=NOTEBOOKS):
+    """Time [s] to execute every notebook from a fresh kernel, one after another.
+
+    None where the folder holds no notebook (an installed package has none): a benchmark of
+    nothing must not look fast.
+    """
     import nbformat
     from nbclient import NotebookClient
 
-    folder = Path(__file__).resolve().parent.parent / "notebooks"
+    paths = sorted(Path(folder).glob("[0-9][0-9]_*.ipynb"))
+    if not paths:
+        return None
     os.environ.setdefault("CRANE_TESTING", "1")
     start = time.perf_counter()
-    for path in sorted(folder.glob("[0-9][0-9]_*.ipynb")):
+    for path in paths:
         nb = nbformat.read(path, as_version=4)
         NotebookClient(nb, timeout=600, kernel_name="python3",
                        resources={"metadata": {"path": str(folder)}}).execute()
