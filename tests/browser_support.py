@@ -35,6 +35,17 @@ import urllib.error
 import urllib.request
 
 ROOT = Path(__file__).resolve().parent.parent
+#: Where the browser tests write their screenshots and logs; docs/screenshots: the README's copies.
+OUT = ROOT / "test-output" / "browser"
+DOCS = ROOT / "docs" / "screenshots"
+
+
+def update_docs_screenshot(shot, name):
+    """Copy a screenshot to docs/screenshots for the README, only when asked
+    (CRANE_UPDATE_SCREENSHOTS=1): a test run must not change files of the repository."""
+    if os.environ.get("CRANE_UPDATE_SCREENSHOTS") == "1":
+        DOCS.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(shot, DOCS / name)
 BIN = Path(sys.executable).parent
 #: Flags seen to keep Chromium quiet and working as root on a closed network.
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",

@@ -38,3 +38,21 @@ def chromium():
             pytest.fail(message)
         pytest.skip(message)
     return path
+
+
+@pytest.fixture(scope="module")
+def out_dir():
+    """test-output/browser: the browser tests' screenshots and logs."""
+    import browser_support
+
+    browser_support.OUT.mkdir(parents=True, exist_ok=True)
+    return browser_support.OUT
+
+
+@pytest.fixture(scope="module")
+def workbook(tmp_path_factory):
+    """A copy of notebooks/ and data/ in a temporary folder; returns the notebooks copy."""
+    import browser_support
+
+    return browser_support.copy_workbook(tmp_path_factory.mktemp("workbook"))
+

@@ -23,8 +23,6 @@ to ``docs/screenshots/``. Needs Debian's Chromium at /usr/bin/chromium
 any the tests skip, unless ``CRANE_REQUIRE_BROWSER=1``); run with ``pytest -m browser``.
 """
 import json
-import os
-import shutil
 import statistics
 import time
 
@@ -43,16 +41,6 @@ SLIDER = "acceleration time T [s]"
 #: changes T by at least 8 % of its range (0.1 s to 5 s).
 FRACTIONS = (0.62, 0.30, 0.85, 0.15, 0.50, 0.72, 0.40, 0.93, 0.22, 0.58)
 LATENCY_BOUND_MS = 5000  # loose: the target (under 250 ms) is reported, not asserted
-OUT = B.ROOT / "test-output" / "browser"
-DOCS = B.ROOT / "docs" / "screenshots"
-
-
-def _update_readme_screenshot(shot, name):
-    """Copy a screenshot to docs/ for the README, only when asked (CRANE_UPDATE_SCREENSHOTS=1):
-    a test run must not change files of the repository."""
-    if os.environ.get("CRANE_UPDATE_SCREENSHOTS") == "1":
-        DOCS.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(shot, DOCS / name)
 #: A Voila template with lecture-hall fonts, if the project has one (used like scripts/lecture.sh).
 LECTURE_TEMPLATE = B.ROOT / "share" / "jupyter" / "voila" / "templates" / "lecture"
 FONT_SIZES = """() => Object.fromEntries([['page', 'body'], ['markdown', '.jp-RenderedMarkdown p'],
@@ -67,20 +55,6 @@ def expected_q1_mm(T):
 
 
 # -- fixtures -------------------------------------------------------------------
-@pytest.fixture(scope="module")
-def out_dir():
-    OUT.mkdir(parents=True, exist_ok=True)
-    return OUT
-
-
-@pytest.fixture(scope="module")
-def workbook(tmp_path_factory):
-    """A copy of notebooks/ and data/ in a temporary folder; returns the notebooks copy."""
-    if not (B.ROOT / "notebooks" / NOTEBOOK).exists():
-        pytest.fail(f"notebooks/{NOTEBOOK} does not exist")
-    return B.copy_workbook(tmp_path_factory.mktemp("workbook"))
-
-
 @pytest.fixture(scope="module")
 def browser(chromium, tmp_path_factory):
     """A laptop screen (1366 x 768), the size a student has."""
@@ -200,7 +174,7 @@ def test_jupyterlab_slider_drag_updates_readout_and_figure(jupyterlab, page, out
     time.sleep(0.5)
     shot = out_dir / "jupyterlab_06.png"
     page.screenshot(path=shot)
-    _update_readme_screenshot(shot, "jupyterlab_06.png")
+    B.update_docs_screenshot(shot, "jupyterlab_06.png")
     report("jupyterlab", moves, out_dir, open_and_run_all_s=round(ready_s, 1),
            dialogs_accepted=page.crane_dialogs)
     assert not page.errors, page.errors
@@ -219,7 +193,7 @@ def test_voila_slider_drag_updates_readout_and_figure(voila, page, out_dir):
     time.sleep(0.5)
     shot = out_dir / "voila_lecture.png"
     page.screenshot(path=shot)
-    _update_readme_screenshot(shot, "voila_lecture.png")
+    B.update_docs_screenshot(shot, "voila_lecture.png")
     report("voila", moves, out_dir, page_ready_s=round(ready_s, 1), font_px=fonts_px,
            lecture_template=voila.lecture_template)
     if voila.lecture_template:

@@ -22,10 +22,7 @@ Screenshots of each page and figure go to ``test-output/browser/``; with
 ``docs/screenshots/`` for the README.
 """
 import json
-import os
-import shutil
 import time
-from pathlib import Path
 from urllib.parse import urlparse
 
 import pytest
@@ -37,10 +34,8 @@ pytestmark = pytest.mark.browser
 NOTEBOOKS = sorted(p.name for p in (B.ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
 LECTURE_NOTEBOOKS = ["06_lifting_start.ipynb", "08_dynamic_factor.ipynb"]
 LECTURE_TEMPLATE = B.ROOT / "share" / "jupyter" / "voila" / "templates" / "lecture"
-OUT = B.ROOT / "test-output" / "browser"
-DOCS = B.ROOT / "docs" / "screenshots"
 LOCAL_HOSTS = {"127.0.0.1", "localhost", "::1", "[::1]"}
-SEEN = OUT / "figures_seen.json"
+SEEN = B.OUT / "figures_seen.json"
 
 
 def _record(app, name, count):
@@ -50,30 +45,13 @@ def _record(app, name, count):
     SEEN.write_text(json.dumps(seen, indent=2, sort_keys=True))
 
 
-def _update_docs(shot, name):
-    if os.environ.get("CRANE_UPDATE_SCREENSHOTS") == "1":
-        DOCS.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(shot, DOCS / name)
-
-
 def _screenshot(page, shot):
     """The page with its first explorer (or first figure) in view, saved to ``shot``."""
     page.evaluate("() => { const s = document.querySelector('.jp-OutputArea-output .widget-slider, .widget-slider')"
                   " || document.querySelector('[data-crane-fig]'); if (s) s.scrollIntoView({block: 'start'}); }")
     time.sleep(0.5)
     page.screenshot(path=shot)
-    _update_docs(shot, shot.name)
-
-
-@pytest.fixture(scope="module")
-def out_dir():
-    OUT.mkdir(parents=True, exist_ok=True)
-    return OUT
-
-
-@pytest.fixture(scope="module")
-def workbook(tmp_path_factory):
-    return B.copy_workbook(tmp_path_factory.mktemp("workbook"))
+    B.update_docs_screenshot(shot, shot.name)
 
 
 @pytest.fixture(scope="module")
@@ -206,8 +184,6 @@ def test_lecture_page_shows_every_figure(name, workbook, lecture_browser, expect
 # -- the checker itself fails on what it must catch ------------------------------------------
 def _png(pixels):
     import io
-
-    from PIL import Image
 
     buf = io.BytesIO()
     pixels.save(buf, format="PNG")
