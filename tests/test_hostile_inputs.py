@@ -220,3 +220,17 @@ def test_every_range_holds_table1_and_the_sliders(table1):
     for slider in SLIDERS.values():
         low, high = RANGES[slider.field]
         assert low <= slider.min and slider.max <= high, slider.field
+
+
+def test_the_exact_peak_is_found_between_the_samples(table1):
+    """At 1 ms the largest sample misses the peak; the summary's peak is the one a 64 times finer
+    grid samples (to its own sampling error), not the coarse sample, and not above the solution."""
+    coarse = solve(table1, "lifting", dt=1e-3, t_end=0.1)
+    fine = solve(table1, "lifting", dt=1e-3 / 64, t_end=0.1)
+    peak, top = coarse.summary.q1_max_m, coarse.x[0].max()
+    assert peak - top > 1e-5 * (peak - table1.q1_static)     # the sample really misses it
+    assert fine.x[0].max() <= peak * (1 + 1e-12)
+    assert peak - fine.x[0].max() < 1e-7 * (peak - table1.q1_static)
+    assert abs(coarse.summary.t_q1_max_s - fine.t[np.argmax(fine.x[0])]) <= 1e-3 / 64
+    # the rope force likewise
+    assert coarse.summary.rope_force_max_N >= fine.rope_force.max() * (1 - 1e-12)
