@@ -58,7 +58,7 @@ def open_lab(page, server, notebook):
 
 
 def wait_canvases(page, timeout_s=90):
-    B.poll(lambda: page.evaluate("() => { const c = [...document.querySelectorAll('.jupyter-matplotlib-canvas-div canvas')];"
+    B.poll(lambda: page.evaluate("() => { const c = [...document.querySelectorAll('.jupyter-matplotlib-canvas-div canvas, .crane-figure canvas')];"
                                  " return c.length > 0 && c.every(x => x.width > 0); }"),
            timeout_s, "the figures to be drawn", 0.3)
     B.wait_figures_quiet(page, quiet_s=1.0, timeout_s=60)

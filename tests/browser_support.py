@@ -313,7 +313,7 @@ MARK_SCRIPT = r"""
   if (!sliders.length) return {error: 'no slider labelled ' + label};
   const slider = sliders[0];
   const isReadout = el => /\d\s*mm\b/.test(el.textContent);
-  const figs = el => [...el.querySelectorAll('.jupyter-matplotlib-canvas-div, .widget-output img, .jp-OutputArea-output img')];
+  const figs = el => [...el.querySelectorAll('.jupyter-matplotlib-canvas-div, .crane-figure, .widget-output img, .jp-OutputArea-output img')];
   let box = slider.parentElement, readout = null, fig = null;
   while (box && !(readout && fig)) {
     if (!readout) readout = [...box.querySelectorAll('.widget-html, .widget-htmlmath')].find(isReadout) || null;
@@ -323,8 +323,8 @@ MARK_SCRIPT = r"""
   document.querySelectorAll('[data-crane-test]').forEach(e => e.removeAttribute('data-crane-test'));
   slider.setAttribute('data-crane-test', 'slider');
   if (readout) readout.setAttribute('data-crane-test', 'readout');
-  if (fig) { const f = fig.closest('.jupyter-matplotlib-canvas-div') || fig; f.setAttribute('data-crane-test', 'figure'); }
-  const canvases = fig ? [...(fig.closest('.jupyter-matplotlib-canvas-div') || fig).querySelectorAll('canvas')] : [];
+  if (fig) { const f = fig.closest('.jupyter-matplotlib-canvas-div, .crane-figure') || fig; f.setAttribute('data-crane-test', 'figure'); }
+  const canvases = fig ? [...(fig.closest('.jupyter-matplotlib-canvas-div, .crane-figure') || fig).querySelectorAll('canvas')] : [];
   const drawn = !canvases.length || canvases.some(c => c.__craneDrawn);
   return {slider: true, readout: !!readout, figure: !!fig, drawn,
           readoutText: readout ? readout.textContent : null, count: sliders.length};
@@ -639,7 +639,7 @@ FIGURES_SCRIPT = r"""
                        return {left: r.left, right: r.right, top: r.top, bottom: r.bottom, width: r.width, height: r.height}; };
   const overlap = (a, b) => Math.max(0, Math.min(a.right, b.right) - Math.max(a.left, b.left))
                            * Math.max(0, Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top));
-  const figs = [...document.querySelectorAll('.jupyter-matplotlib-canvas-div, .jp-OutputArea-output img')];
+  const figs = [...document.querySelectorAll('.jupyter-matplotlib-canvas-div, .crane-figure, .jp-OutputArea-output img')];
   return {visibleHeight: visible.bottom - visible.top, scrollerRight: visible.right, figures: figs.map((el, i) => {
     el.setAttribute('data-crane-fig', String(i));
     const canvas = el.tagName === 'IMG' ? null : el.querySelector('canvas');
@@ -800,7 +800,7 @@ MARK_INDEX_SCRIPT = r"""
   const slider = sliders[index];
   if (!slider) return {error: 'no slider ' + index, count: sliders.length};
   let box = slider.parentElement, fig = null;
-  while (box && !fig) { fig = box.querySelector('.jupyter-matplotlib-canvas-div'); box = box.parentElement; }
+  while (box && !fig) { fig = box.querySelector('.jupyter-matplotlib-canvas-div, .crane-figure'); box = box.parentElement; }
   document.querySelectorAll('[data-crane-test]').forEach(e => e.removeAttribute('data-crane-test'));
   slider.setAttribute('data-crane-test', 'slider');
   if (fig) fig.setAttribute('data-crane-test', 'figure');

@@ -18,6 +18,7 @@ LAYERS = ("params", "physics", "numerics", "analysis", "figures", "notebook", "c
 #: Third-party modules each layer may use (matplotlib only from figures up, ipywidgets from notebook up).
 ALLOWED_EXTERNAL = {
     "matplotlib": "figures", "ipywidgets": "notebook", "IPython": "notebook", "ipympl": "notebook",
+    "anywidget": "notebook", "traitlets": "notebook",
 }
 
 

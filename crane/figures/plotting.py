@@ -72,7 +72,7 @@ def fit_y(ax, *arrays, margin=0.08, floor=None, sticky=True):
 
     ``sticky``: keep the current limits while the data stays inside them and
     fills at least 60 % of them, so that most slider moves keep the frame and
-    only the curves are redrawn (blitting).
+    the axes keep their ticks.
     """
     values = [np.asarray(a, dtype=float).ravel() for a in arrays if np.size(a)]
     values = np.concatenate(values) if values else np.array([0.0])
@@ -87,7 +87,7 @@ def fit_y(ax, *arrays, margin=0.08, floor=None, sticky=True):
         if inside and (hi - lo) + 2 * pad >= 0.6 * (now_hi - now_lo):
             return
         # the curve left the frame: leave room on that side for the next steps of the drag,
-        # so that the axes do not jump at every step (and the frame can stay, see LiveFigure.use_blit)
+        # so that the axes do not jump at every step 
         ahead = 2.5 * pad
         ax.set_ylim(lo - pad - (ahead if lo < now_lo else 0.0), hi + pad + (ahead if hi > now_hi else 0.0))
         return
@@ -154,26 +154,26 @@ def text_size(pt):
     return max(pt, LECTURE_MIN_TEXT_PT) if lecture_mode() else pt
 
 
-def live_figure(nrows=None, ncols=1, figsize=(8.0, 5.0), margins=None, **kwargs):
-    """A figure for a live widget: not shown by pyplot on its own, no layout engine.
+def live_figure(nrows=None, ncols=1, figsize=(8.0, 5.0), margins=None, layout=None, **kwargs):
+    """A figure for a live widget: a plain matplotlib figure (Agg canvas), not pyplot's.
 
-    The explorer displays ``fig.canvas`` (an ipympl widget in a notebook)
-    inside its own widget, so pyplot must not show it a second time at the end
-    of the cell. ``margins`` (``subplots_adjust`` arguments) are set once,
-    because a layout pass on every redraw would double the update time.
+    The explorer shows it through its own view (the browser draws the
+    figure's scene: :mod:`crane.figures.scene`), so pyplot neither knows nor
+    shows it, and nothing draws it until it is exported. ``margins``
+    (``subplots_adjust`` arguments) are set once; a ``layout`` engine
+    ("constrained") is run once by :func:`freeze_layout`. ``kwargs`` go to
+    ``Figure.subplots``.
 
     Returns ``fig`` when ``nrows`` is None, else ``(fig, axes)``.
     """
-    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
 
-    with plt.ioff():
-        if nrows is None:
-            fig, axes = plt.figure(figsize=figsize, **kwargs), None
-        else:
-            fig, axes = plt.subplots(nrows, ncols, figsize=figsize, **kwargs)
+    fig = Figure(figsize=figsize, layout=layout)
+    FigureCanvasAgg(fig)
+    axes = None if nrows is None else fig.subplots(nrows, ncols, **kwargs)
     if margins:
         fig.subplots_adjust(**margins)
-    screen_figure(fig)
     return fig if nrows is None else (fig, axes)
 
 
@@ -182,24 +182,8 @@ def freeze_layout(fig):
 
     A constrained layout recomputed on every redraw doubles the draw time of
     a live figure; the artists change, the layout need not. The layout runs
-    without rendering (``Figure.draw_without_rendering``): a figure must not
-    be drawn onto its canvas before a browser shows it (:func:`canvas_shown`).
+    without rendering (``Figure.draw_without_rendering``).
     """
     lecture_text(fig)
     fig.draw_without_rendering()
     fig.set_layout_engine("none")
-
-
-def canvas_shown(canvas):
-    """False for an ipympl canvas that no browser view has initialised yet.
-
-    Until its view sends ``initialized``, ipympl keeps the last frame in the
-    synced ``_data_url`` trait for static embedding, and ipympl 0.9-0.10 store
-    it there without its ``data:image/png;base64,`` prefix; a browser view
-    created from that state loads a broken image, logs "Error setting state:
-    Failed to execute 'drawImage'" and stays blank (0 x 0). A figure that is
-    not drawn before it is shown keeps ``_data_url`` empty, and the view asks
-    for a full draw of the current state when it starts. Other canvases (Agg,
-    inline) are always "shown".
-    """
-    return not getattr(canvas, "syncing_data_url", False)

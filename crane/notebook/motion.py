@@ -93,7 +93,6 @@ class MotionExplorer(LiveFigure):
         fig = live_figure(figsize=figsize)
         self._build(fig)
         super().__init__(sliders, fig, controls=(self.variant,))
-        self.use_blit(self.moving_artists())
         self.update()
 
     def default_values(self):
@@ -165,21 +164,15 @@ class MotionExplorer(LiveFigure):
         self.ax_drum.set_xlabel(label("t"))
         self.ax_drum.set_ylabel(label("q3_dot"), color="C4")
         self.ax_q3.set_ylabel(label("q3"), color="C5")
-        # no legend: the y-labels carry the colours of their curves (legends are slow to redraw)
+        # no legend: the y-labels carry the colours of their curves
         for ax in (self.ax_q1, self.ax_zoom, self.ax_S, self.ax_q2, self.ax_drum, self.ax_q3):
-            # few tick labels: text is most of the cost of a redraw
+            # few tick labels: the small panels stay readable
             ax.yaxis.set_major_locator(MaxNLocator(nbins=5))
             if ax is not self.ax_q3:  # one grid per panel
                 ax.grid(True, lw=0.4, alpha=0.5)
 
     def title(self):
         return ""
-
-    def moving_artists(self):
-        """The artists an update moves (redrawn alone while the frame stays)."""
-        return [self.q1_line, self.static_line, self.peak_marker, self.zoom_line, self.zoom_static,
-                self.zoom_peak, self.S_line, self.weight_line, self.weight_text, self.q2_line,
-                self.q3dot_line, self.q3_line]
 
     def update(self):
         """Re-solve and move the artists (called on every slider change)."""
@@ -274,8 +267,6 @@ class LiftingExplorer(MotionExplorer):
                                                 xytext=(4, 3), textcoords="offset points", ha="left",
                                                 va="bottom", color="C4", fontsize="small")
 
-    def moving_artists(self):
-        return [*super().moving_artists(), self.T_line, self.speed_line, self.speed_text]
 
     def update_case(self, result, data):
         p = result.params
@@ -416,9 +407,6 @@ class BrakingExplorer(MotionExplorer):
         )
         self.ax_q1.legend(loc="upper right", fontsize="small", ncols=2)
 
-    def moving_artists(self):
-        return [*super().moving_artists(), *self.stop_lines, self.tk_line, self.held_span,
-                self.held_span_drum, *self.phase_texts]
 
     def update_case(self, result, data):
         stop = result.summary.drum_stop_s

@@ -16,7 +16,7 @@ import numpy as np
 from crane.analysis.structure import (DAMPING_RULES, E_STEEL, FACTORS, MODE_NAMES, ROPE_DIAMETER, SPAN_ASSUMED,
                                       frequencies_vs_rope_length, girder_frequency, inferred_second_moment,
                                       mode_frequencies, rope_modulus_table1, structure_parameters)
-from crane.figures.plotting import freeze_layout, screen_figure
+from crane.figures.plotting import freeze_layout, live_figure
 from crane.numerics.solvers import solve
 from crane.params.parameters import CraneParameters
 from crane.params.units import MM
@@ -54,7 +54,6 @@ class MassReductionExplorer(LiveFigure):
 
     def __init__(self, params=None, m_nk=None, m_kol=0.0):
         import ipywidgets as W
-        import matplotlib.pyplot as plt
 
         self.base = params or CraneParameters.from_table1()
         p = self.base
@@ -71,10 +70,8 @@ class MassReductionExplorer(LiveFigure):
                                        description="when m1 changes", style={"description_width": "14em",
                                                                              "button_width": "14em"}),
         }
-        with plt.ioff():
-            fig, (self.ax_f, self.ax_q) = plt.subplots(1, 2, figsize=(8.8, 3.8), layout="constrained",
-                                                       gridspec_kw={"width_ratios": (1.0, 1.35)})
-        screen_figure(fig)
+        fig, (self.ax_f, self.ax_q) = live_figure(1, 2, figsize=(8.8, 3.8), layout="constrained",
+                                                  gridspec_kw={"width_ratios": (1.0, 1.35)})
         m1_axis = np.geomspace(3.0, 3000.0, 200)
         self.ax_f.loglog(m1_axis, girder_frequency(p.c1, m1_axis), color="0.45", lw=1.5,
                          label=r"$f_1 = \sqrt{c_1/m_1}\,/\,2\pi$, $c_1$ of Table 1")
@@ -183,7 +180,6 @@ class StiffnessExplorer(LiveFigure):
 
     def __init__(self, params=None, E=E_STEEL, span=SPAN_ASSUMED):
         import ipywidgets as W
-        import matplotlib.pyplot as plt
 
         self.base = params or CraneParameters.from_table1()
         p = self.base
@@ -200,9 +196,7 @@ class StiffnessExplorer(LiveFigure):
             "extension": W.Checkbox(value=False, description="compare: rope-loaded extension (dashed)",
                                     indent=False),
         }
-        with plt.ioff():
-            fig = plt.figure(figsize=(8.8, 3.9), layout="constrained")
-        screen_figure(fig)
+        fig = live_figure(figsize=(8.8, 3.9), layout="constrained")
         grid = fig.add_gridspec(1, 4, width_ratios=(2.1, 1.0, 1.0, 1.0))
         self.ax_f = fig.add_subplot(grid[0, 0])
         self.ax_modes = [fig.add_subplot(grid[0, k + 1]) for k in range(3)]

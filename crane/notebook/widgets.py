@@ -1,8 +1,8 @@
 """Sliders with units, readouts, an export bar and a base for live figures.
 
 Reused by every notebook. A live figure is built once; a slider change
-re-solves and updates the artists in place (``line.set_data`` then
-``fig.canvas.draw_idle()``). Slider ranges keep every value valid. The
+re-solves and updates the artists in place (``line.set_data``); the browser
+draws the figure (:mod:`crane.notebook.figure_view`). Slider ranges keep every value valid. The
 physics never imports this module.
 """
 import contextlib
@@ -16,7 +16,8 @@ import numpy as np
 
 from crane.analysis.motion import GROUND_SLIDERS
 from crane.figures.exports import export_figure, parameter_stem
-from crane.figures.plotting import canvas_shown, lecture_text, screen_figure
+from crane.figures.plotting import lecture_text
+from crane.notebook.figure_view import FigureView
 
 
 @dataclass(frozen=True)
@@ -44,13 +45,13 @@ SLIDERS = {
 def make_slider(name, value, spec=None, **overrides):
     """A FloatSlider for ``name`` showing its unit; ``value`` in screen units.
 
-    Fires on release (``continuous_update=False``) so that one drag gives one
-    re-solve.
+    Fires while it is dragged (``continuous_update=True``): the live figures
+    follow the hand (:class:`LiveFigure`).
     """
     spec = spec or SLIDERS[name]
     options = dict(min=spec.min, max=spec.max, step=spec.step, value=float(np.clip(value, spec.min, spec.max)),
                    description=f"{spec.label} [{spec.unit}]", readout_format=spec.fmt,
-                   continuous_update=False, style={"description_width": "14em"},
+                   continuous_update=True, style={"description_width": "14em"},
                    layout=W.Layout(width="32em"))
     options.update(overrides)
     slider = W.FloatSlider(**options)
@@ -128,18 +129,26 @@ class ExportBar:
 
 
 class LiveFigure:
-    """Base of an interactive figure: sliders, a readout, a figure, an export bar.
+    """Base of an interactive figure: sliders, a figure, a readout, an export bar.
 
-    Subclasses build the figure once in ``build()`` and implement
-    ``update()``, which re-solves and updates the artists. Each update's
-    duration [ms] (value change to redrawn canvas) is kept in
-    ``update_times_ms``.
+    Subclasses build the figure once and implement ``update()``, which
+    re-solves and updates the artists (``set_data``, limits, text). The figure
+    is a plain matplotlib figure; on screen it is a :class:`FigureView`, which
+    the browser draws from the figure's scene, so a change costs the solve and
+    a few milliseconds, and the sliders update the figure while they are
+    dragged. ipywidgets sends one slider value at a time and merges the values
+    that arrive meanwhile, so the figure skips what it could not keep up with
+    and never lags behind the hand. Each update's duration [ms] (value change
+    to the scene sent) is kept in ``update_times_ms``.
 
     Attributes
     ----------
     sliders : dict of FloatSlider
     readout : ipywidgets.HTML
     fig : matplotlib Figure
+        What the export bar saves.
+    view : FigureView
+        The figure on screen.
     widget : ipywidgets.VBox
         What the notebook displays.
     """
@@ -148,27 +157,17 @@ class LiveFigure:
 
     def __init__(self, sliders, fig, controls=()):
         self.sliders = sliders
-        self.fig = lecture_text(screen_figure(fig))
+        self.fig = lecture_text(fig)
         self.readout = W.HTML(layout=W.Layout(min_height="3em"))
-        self.export_bar = ExportBar(fig, self.describe, prepare=self.all_artists_drawn)
-        self._moving, self._background, self._static = (), None, None
+        self.export_bar = ExportBar(fig, self.describe)
         self.update_times_ms = []
+        self.view = FigureView(fig)
         for slider in sliders.values():
             slider.observe(self._on_change, names="value")
-        if isinstance(fig.canvas, W.DOMWidget):  # ipympl: the canvas is a widget
-            canvas = fig.canvas
-        else:  # inline backend: show the figure in an Output and re-show it
-            canvas = W.Output()
-            if _in_ipython():
-                with canvas:
-                    from IPython.display import display
-
-                    display(fig)
-        self._display_canvas = canvas
         for control in controls:  # toggles, dropdowns: re-solve on change too
             control.observe(self._on_change, names="value")
         # the sliders right above the figure they drive; the readout below it
-        self.widget = W.VBox([W.VBox([*sliders.values(), *controls]), canvas, self.readout,
+        self.widget = W.VBox([W.VBox([*sliders.values(), *controls]), self.view, self.readout,
                               self.export_bar.widget])
 
     # -- for subclasses -------------------------------------------------------
@@ -196,78 +195,9 @@ class LiveFigure:
         self.redraw()
         self.update_times_ms.append(1e3 * (time.perf_counter() - start))
 
-    # -- blitting: redraw only what moves while the frame stays ---------------
-    def use_blit(self, artists):
-        """Redraw only ``artists`` on a slider change while the rest stays.
-
-        The rest of the figure (axes, ticks, labels, legends) is drawn once
-        into a background image; a change that keeps every axis limit and the
-        title restores that image and draws the moving artists on it, which
-        is several times faster than a full redraw (text is most of a draw).
-        A full draw (limits changed, window resized) captures a new background
-        (matplotlib's blitting pattern, the ``draw_event`` hook).
-        """
-        self._moving = tuple(artists)
-        for artist in self._moving:
-            artist.set_animated(True)
-        self._screen_canvas = self.fig.canvas  # savefig swaps in a canvas of its own
-        self.fig.canvas.mpl_connect("draw_event", self._capture_background)
-
-    def static_state(self):
-        """What, if changed, needs a full redraw: axis limits and the title."""
-        limits = tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes)
-        title = self.fig.get_suptitle() if hasattr(self.fig, "get_suptitle") else ""
-        return limits, title
-
-    def _capture_background(self, event):
-        canvas = self._screen_canvas
-        if event is not None and event.canvas is not canvas or self.fig.canvas is not canvas:
-            return  # a draw by savefig, into another canvas
-        self._background = canvas.copy_from_bbox(self.fig.bbox)
-        self._static = self.static_state()
-        for artist in self._moving:
-            self.fig.draw_artist(artist)
-
-    @contextlib.contextmanager
-    def all_artists_drawn(self):
-        """Within: the moving artists are ordinary artists again (for savefig)."""
-        for artist in self._moving:
-            artist.set_animated(False)
-        try:
-            yield
-        finally:
-            for artist in self._moving:
-                artist.set_animated(True)
-
-    def _blit(self):
-        canvas = self.fig.canvas
-        canvas.restore_region(self._background)
-        for artist in self._moving:
-            self.fig.draw_artist(artist)
-        canvas.blit(self.fig.bbox)
-
     def redraw(self):
-        """Redraw in place: blit the moving artists, or draw the whole figure.
-
-        ipympl's canvas is a widget that shows each draw; under the inline
-        backend the figure is shown again in an Output widget.
-        """
-        if not canvas_shown(self.fig.canvas):
-            return  # ipympl, no browser view yet: it draws the current state when it starts
-        if isinstance(self._display_canvas, W.Output) and _in_ipython():  # inline backend
-            from IPython.display import display
-
-            with self.all_artists_drawn():
-                self.fig.canvas.draw()
-                with self._display_canvas:
-                    self._display_canvas.clear_output(wait=True)
-                    display(self.fig)
-        elif self._moving and self._background is not None and self.static_state() == self._static:
-            self._blit()
-        elif self._moving or isinstance(self._display_canvas, W.Output):
-            self.fig.canvas.draw()  # captures a new background for the next change
-        else:
-            self.fig.canvas.draw_idle()
+        """Send the figure as it is now to the browser (:meth:`FigureView.show`)."""
+        self.view.show()
 
     def set(self, **values):
         """Set slider values (screen units) as a student would; returns self."""

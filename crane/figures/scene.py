@@ -1,0 +1,569 @@
+"""A matplotlib figure as a scene the browser draws: paths, markers, text, in pixels.
+
+A live figure stays one matplotlib figure: the explorers build and update it,
+and the exports save it at print quality. On screen, drawing it with
+matplotlib costs about 100 ms a change (text layout and rasterising, then a
+PNG sent to the browser). :func:`figure_scene` instead walks the figure's
+artists, in matplotlib's drawing order, and turns each into what a browser
+canvas draws: paths and markers in pixel coordinates (matplotlib's own
+transforms, so the same limits, ticks and tick labels as the export), text
+with its anchor, alignment and rotation, legends as entries. No text is
+measured and nothing is rasterised here; the browser measures and draws
+(``crane/notebook/figure_view.js``), in a few milliseconds.
+
+What the browser cannot see it cannot show: an artist of a kind this module
+does not translate is listed in the scene's ``"skipped"`` (tested empty for
+every explorer), never dropped in silence.
+
+Coordinates: pixels of the figure at its dpi, origin top left (canvas
+convention; matplotlib's display coordinates have it bottom left). Sizes in
+pixels too (points x dpi / 72). Arrays travel as little-endian float32 bytes.
+"""
+import re
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.collections import Collection, QuadMesh
+from matplotlib.colors import to_rgba
+from matplotlib.legend import Legend
+from matplotlib.lines import Line2D
+from matplotlib.patches import FancyArrowPatch, Patch
+from matplotlib.path import Path
+from matplotlib.spines import Spine
+from matplotlib.text import Annotation, Text
+
+# -- colours, dashes ----------------------------------------------------------------------------
+
+
+def css(color, alpha=None):
+    """A matplotlib colour as CSS ``rgba(...)``; None when it is invisible."""
+    if color is None or (isinstance(color, str) and color.lower() == "none"):
+        return None
+    r, g, b, a = to_rgba(color, alpha)
+    if a <= 0:
+        return None
+    return f"rgba({round(255 * r)},{round(255 * g)},{round(255 * b)},{a:.3g})"
+
+
+def _dashes(pattern, px_per_pt):
+    """matplotlib's (offset, on-off sequence) [pt], already scaled by the line width, in px."""
+    offset, seq = pattern
+    if not seq:
+        return None
+    return [float(s) * px_per_pt for s in seq]
+
+
+def _spacing(value):
+    """Line spacing in font sizes (matplotlib's "normal" is 1.2)."""
+    return float(value) if isinstance(value, (int, float)) else 1.2
+
+
+def _f32(xy):
+    return np.ascontiguousarray(xy, dtype="<f4").tobytes()
+
+
+# -- text: mathtext as runs ---------------------------------------------------------------------
+
+_GREEK = {name: chr(code) for name, code in (
+    ("alpha", 0x3B1), ("beta", 0x3B2), ("gamma", 0x3B3), ("delta", 0x3B4), ("epsilon", 0x3B5),
+    ("varepsilon", 0x3B5), ("zeta", 0x3B6), ("eta", 0x3B7), ("theta", 0x3B8), ("vartheta", 0x3D1),
+    ("iota", 0x3B9), ("kappa", 0x3BA), ("lambda", 0x3BB), ("mu", 0x3BC), ("nu", 0x3BD), ("xi", 0x3BE),
+    ("pi", 0x3C0), ("rho", 0x3C1), ("sigma", 0x3C3), ("tau", 0x3C4), ("upsilon", 0x3C5), ("phi", 0x3C6),
+    ("varphi", 0x3C6), ("chi", 0x3C7), ("psi", 0x3C8), ("omega", 0x3C9), ("Gamma", 0x393),
+    ("Delta", 0x394), ("Theta", 0x398), ("Lambda", 0x39B), ("Xi", 0x39E), ("Pi", 0x3A0),
+    ("Sigma", 0x3A3), ("Phi", 0x3A6), ("Psi", 0x3A8), ("Omega", 0x3A9))}
+_SYMBOLS = {
+    "cdot": "\u00b7", "times": "\u00d7", "approx": "\u2248", "leq": "\u2264", "le": "\u2264",
+    "geq": "\u2265", "ge": "\u2265", "neq": "\u2260", "ne": "\u2260", "pm": "\u00b1", "infty": "\u221e",
+    "propto": "\u221d", "partial": "\u2202", "rightarrow": "\u2192", "to": "\u2192", "leftarrow": "\u2190",
+    "sim": "~", "ell": "\u2113", "circ": "\u00b0", "degree": "\u00b0", "%": "%", "$": "$", "_": "_",
+    "#": "#", "&": "&", "{": "{", "}": "}", "minus": "\u2212", "ldots": "\u2026", "dots": "\u2026",
+    "sqrt": "\u221a", "Vert": "\u2016", "|": "\u2016", "vert": "|", "langle": "\u27e8", "rangle": "\u27e9",
+    "sum": "\u2211", "int": "\u222b", "nabla": "\u2207", "prime": "\u2032", "star": "*", "ast": "*",
+    "equiv": "\u2261", "ll": "\u226a", "gg": "\u226b", "uparrow": "\u2191", "downarrow": "\u2193",
+    ",": "\u2009", ":": "\u2005", ";": "\u2005", "!": "", " ": " ", "quad": "\u2003", "qquad": "\u2003\u2003",
+    "left": "", "right": "", "displaystyle": "", "limits": "",
+}
+# accents as spacing characters, drawn by the browser centred over the glyph before them
+_RELATIONS = {"approx", "leq", "le", "geq", "ge", "neq", "ne", "equiv", "propto", "sim", "times", "cdot", "pm",
+              "rightarrow", "to", "leftarrow", "ll", "gg"}
+_ACCENTS = {"dot": "\u02d9", "ddot": "\u00a8", "bar": "\u00af", "overline": "\u00af", "hat": "\u02c6",
+            "tilde": "\u02dc", "vec": "\u2192", "widehat": "\u02c6", "widetilde": "\u02dc"}
+_UPRIGHT = {"mathrm", "mathdefault", "rm", "text", "textrm", "mathregular", "operatorname", "mathbf",
+            "textbf", "mathsf"}
+_TOKEN = re.compile(r"\\[A-Za-z]+|\\.|[{}_^]|[^\\{}_^]")
+ITALIC, SUB, SUP, BOLD, ACCENT = 1, 2, 4, 8, 16
+
+
+def _math_runs(src):
+    """Mathtext (without the dollars) as runs of (text, flags)."""
+    tokens = _TOKEN.findall(src)
+    pos = 0
+
+    def atom(flags, first=False):
+        nonlocal pos
+        while pos < len(tokens) and tokens[pos] == " ":
+            pos += 1  # mathtext ignores spaces
+        if pos >= len(tokens):
+            return []
+        tok = tokens[pos]
+        pos += 1
+        if tok == "{":
+            return group(flags)
+        if tok == "}":
+            return []
+        if tok.startswith("\\"):
+            name = tok[1:]
+            if name in _GREEK:
+                return [(_GREEK[name], flags)]
+            if name in _RELATIONS:
+                return [(f"\u2005{_SYMBOLS[name]}\u2005", flags & ~ITALIC)]
+            if name in _SYMBOLS:
+                return [(_SYMBOLS[name], flags & ~ITALIC)] if _SYMBOLS[name] else []
+            if name in _ACCENTS:
+                inner = atom(flags)
+                if inner:
+                    inner.append((_ACCENTS[name], (inner[-1][1] & ~ITALIC) | ACCENT))
+                return inner
+            if name in _UPRIGHT:
+                extra = BOLD if name in ("mathbf", "textbf") else 0
+                return atom((flags & ~ITALIC) | extra)
+            if name == "frac":
+                top, bottom = atom(flags), atom(flags)
+                return [*top, ("/", flags & ~ITALIC), *bottom]
+            return [(name, flags & ~ITALIC)]
+        if tok in "=<>" or (tok in "+-" and not first and not flags & (SUB | SUP)):
+            # relations and binary operators stand apart, as mathtext spaces them
+            return [(f"\u2005{tok.replace('-', chr(0x2212))}\u2005", flags & ~ITALIC)]
+        if tok == "-":
+            return [("\u2212", flags & ~ITALIC)]
+        italic = ITALIC if tok.isalpha() and flags & ITALIC else 0
+        return [(tok, (flags & ~ITALIC) | italic)]
+
+    def group(flags):
+        nonlocal pos
+        out = []
+        while pos < len(tokens) and tokens[pos] != "}":
+            out.extend(script(flags, first=not out))
+        pos += 1  # the closing brace
+        return out
+
+    def script(flags, first=False):
+        nonlocal pos
+        tok = tokens[pos]
+        if tok in ("_", "^"):
+            pos += 1
+            level = (SUB if tok == "_" else SUP)
+            return [(text, (f & ~(SUB | SUP)) | level) for text, f in atom(flags | level, first=True)]
+        return atom(flags, first=first)
+
+    runs = []
+    while pos < len(tokens):
+        if tokens[pos] == "}":
+            pos += 1
+            continue
+        runs.extend(script(ITALIC, first=not runs))
+    return runs
+
+
+def text_runs(s):
+    """Lines of runs ``[[text, flags], ...]`` of a matplotlib string (mathtext between dollars).
+
+    flags: 1 italic, 2 subscript, 4 superscript, 8 bold, 16 an accent over the glyph before it. Examples: ``"$q_1$ [mm]"`` gives
+    ``[[["q", 1], ["1", 2], [" [mm]", 0]]]``; ``"$\\mathdefault{10^{-2}}$"`` gives 10, −2 raised.
+    """
+    lines = []
+    for line in str(s).split("\n"):
+        runs, math = [], False
+        for k, part in enumerate(re.split(r"(?<!\\)\$", line)):
+            if k % 2:
+                runs.extend(_math_runs(part))
+            elif part:
+                runs.append((part.replace(r"\$", "$"), 0))
+        merged = []
+        for text, flags in runs:
+            if merged and merged[-1][1] == flags:
+                merged[-1][0] += text
+            else:
+                merged.append([text, flags])
+        lines.append(merged)
+    return lines
+
+
+# -- the walk -----------------------------------------------------------------------------------
+
+
+def _axis_key(axis):
+    """What an axis's part of the scene depends on: limits, place, ticks, label (a cache key)."""
+    label, offset = axis.label, axis.offsetText
+    return (tuple(axis.get_view_interval()), tuple(axis.axes.bbox.extents), axis.get_visible(),
+            axis.get_scale(), id(axis.get_major_locator()), id(axis.get_major_formatter()),
+            id(axis.get_minor_locator()), id(axis.get_minor_formatter()),
+            repr(sorted(axis._major_tick_kw.items())), repr(sorted(axis._minor_tick_kw.items())),
+            axis.get_label_position(), axis.get_ticks_position(), axis.labelpad, label.get_visible(),
+            label.get_text(), str(label.get_color()), label.get_fontsize(), label.get_fontweight(),
+            offset.get_visible(), offset.get_fontsize(), axis.axes.figure.dpi, axis.axes.figure.bbox.height)
+
+
+class _Scene:
+    def __init__(self, fig, cache=None):
+        self.cache = {} if cache is None else cache
+        self.fig = fig
+        self.h = fig.bbox.height
+        self.px_per_pt = fig.dpi / 72.0
+        self.items, self.skipped, self._renderer = [], [], None
+
+    @property
+    def renderer(self):
+        if self._renderer is None:
+            self._renderer = self.fig.canvas.get_renderer()
+        return self._renderer
+
+    def flip(self, xy):
+        xy = np.asarray(xy, dtype=float).reshape(-1, 2).copy()
+        xy[:, 1] = self.h - xy[:, 1]
+        return xy
+
+    def clip(self, artist):
+        if not artist.get_clip_on():
+            return None
+        box = artist.get_clip_box()
+        if box is None:
+            return None
+        x0, y0, x1, y1 = box.extents
+        return [float(x0), float(self.h - y1), float(x1 - x0), float(y1 - y0)]
+
+    # -- artists --------------------------------------------------------------------------------
+    def artist(self, a, group=None):
+        if not a.get_visible():
+            return
+        if isinstance(a, Axes):
+            self.axes(a)
+        elif isinstance(a, Legend):
+            self.legend(a)
+        elif isinstance(a, Line2D):
+            self.line(a)
+        elif isinstance(a, Annotation):
+            self.annotation(a)
+        elif isinstance(a, Text):
+            self.text(a, group=group)
+        elif isinstance(a, Spine):
+            self.spine(a)
+        elif isinstance(a, FancyArrowPatch):
+            self.arrow(a)
+        elif isinstance(a, Patch):
+            self.patch(a)
+        elif isinstance(a, QuadMesh):
+            self.quadmesh(a)
+        elif isinstance(a, Collection):
+            self.collection(a)
+        else:
+            self.skipped.append(type(a).__name__)
+
+    def line(self, line):
+        xy = line.get_xydata()
+        if not len(xy):
+            return
+        trans = line.get_transform()
+        pts = self.flip(trans.transform(np.asarray(xy, dtype=float)))
+        alpha = line.get_alpha()
+        stroke = css(line.get_color(), alpha) if line.get_linestyle() not in ("None", " ", "", "none") else None
+        lw = line.get_linewidth() * self.px_per_pt
+        clip = self.clip(line)
+        if stroke and lw > 0 and len(pts) > 1:
+            if line.get_drawstyle() not in (None, "default"):
+                pts = _steps(pts, line.get_drawstyle())
+            path_pts = _simplified(pts) if line.get_marker() in (None, "None", "none", " ", "") else pts
+            self.items.append({"k": "path", "xy": _f32(path_pts), "stroke": stroke, "lw": lw,
+                               "dash": _dashes(line._dash_pattern, self.px_per_pt) if line.get_linestyle() != "-" else None,
+                               "cap": line.get_solid_capstyle(), "join": line.get_solid_joinstyle(), "clip": clip})
+        marker = line.get_marker()
+        if marker not in (None, "None", "none", " ", ""):
+            size = line.get_markersize() * self.px_per_pt
+            self.items.append({"k": "markers", "xy": _f32(pts), "marker": str(marker), "size": size,
+                               "fill": css(line.get_markerfacecolor(), alpha),
+                               "stroke": css(line.get_markeredgecolor(), alpha),
+                               "lw": line.get_markeredgewidth() * self.px_per_pt, "clip": clip})
+
+    def text(self, t, group=None, xy=None):
+        s = t.get_text()
+        if not s or not s.strip():
+            return
+        if xy is None:
+            xy = t.get_transform().transform(t.get_unitless_position())
+        x, y = float(xy[0]), float(self.h - xy[1])
+        if not (np.isfinite(x) and np.isfinite(y)):
+            return
+        item = {"k": "text", "x": x, "y": y, "lines": text_runs(s), "size": t.get_fontsize() * self.px_per_pt,
+                "color": css(t.get_color(), t.get_alpha()), "weight": str(t.get_fontweight()),
+                "style": t.get_fontstyle(), "ha": t.get_horizontalalignment(), "va": t.get_verticalalignment(),
+                "rot": float(t.get_rotation()), "mode": t.get_rotation_mode() or "default",
+                "ma": t.get_multialignment() if t._multialignment else None,
+                "spacing": _spacing(t.get_linespacing()), "clip": self.clip(t) if t.get_clip_on() else None}
+        if group is not None:
+            item["group"] = group
+        patch = t.get_bbox_patch()
+        if patch is not None:
+            style = patch.get_boxstyle()
+            item["box"] = {"fill": css(patch.get_facecolor()), "stroke": css(patch.get_edgecolor()),
+                           "lw": patch.get_linewidth() * self.px_per_pt,
+                           "pad": float(getattr(style, "pad", 0.3)),
+                           "round": type(style).__name__.lower().startswith("round")}
+        self.items.append(item)
+
+    def annotation(self, a):
+        if a.arrow_patch is not None or a.anncoords not in ("data", "axes fraction", "figure fraction",
+                                                            "offset points", "offset pixels"):
+            a.update_positions(self.renderer)  # places the text and the arrow (measures one text)
+        else:
+            a.set_transform(a._get_xy_transform(self.renderer, a.anncoords))
+        xy_target = a._get_xy_display()
+        if not np.all(np.isfinite(xy_target)):
+            return
+        if a.arrow_patch is not None and a.arrow_patch.get_visible():
+            self.arrow(a.arrow_patch)
+        self.text(a)
+
+    def arrow(self, p):
+        path, fillable = p._get_path_in_displaycoord()
+        paths = path if isinstance(path, (list, tuple)) else [path]
+        fills = fillable if np.iterable(fillable) else [fillable] * len(paths)
+        for path, fill in zip(paths, fills):
+            self._path_item(path, None, css(p.get_facecolor()) if fill else None, css(p.get_edgecolor()),
+                            p.get_linewidth(), p.get_linestyle(), p._dash_pattern, self.clip(p))
+
+    def patch(self, p):
+        self._path_item(p.get_path(), p.get_transform(), css(p.get_facecolor()) if p.get_fill() else None,
+                        css(p.get_edgecolor()), p.get_linewidth(), p.get_linestyle(), p._dash_pattern,
+                        self.clip(p), join=p.get_joinstyle())
+
+    def spine(self, s):
+        if s.spine_type in ("left", "right", "top", "bottom"):
+            s._adjust_location()
+        self.patch(s)
+
+    def _path_item(self, path, trans, fill, stroke, lw_pt, ls, dash_pattern, clip, join="miter"):
+        if trans is not None:
+            path = trans.transform_path(path)
+        polys = path.to_polygons(closed_only=False)
+        if not polys:
+            return
+        lw = lw_pt * self.px_per_pt
+        if not lw:
+            stroke = None
+        if fill is None and stroke is None:
+            return
+        starts, pts = [], []
+        n = 0
+        for poly in polys:
+            starts.append(n)
+            pts.append(self.flip(poly))
+            n += len(poly)
+        self.items.append({"k": "poly", "xy": _f32(np.concatenate(pts)), "starts": starts, "fill": fill,
+                           "stroke": stroke, "lw": lw,
+                           "dash": _dashes(dash_pattern, self.px_per_pt) if ls not in ("-", "solid") else None,
+                           "join": join, "clip": clip})
+
+    def collection(self, c):
+        offsets = c.get_offsets()
+        if len(c.get_transforms()) and len(offsets) and not (len(offsets) == 1 and not np.any(offsets)):
+            self.skipped.append(f"{type(c).__name__} with offsets")
+            return
+        c.update_scalarmappable()
+        trans = c.get_transform()
+        faces, edges = c.get_facecolor(), c.get_edgecolor()
+        widths, styles = c.get_linewidth(), c.get_linestyle()
+        clip = self.clip(c)
+        for i, path in enumerate(c.get_paths()):
+            fill = css(faces[i % len(faces)]) if len(faces) else None
+            stroke = css(edges[i % len(edges)]) if len(edges) else None
+            lw = float(widths[i % len(widths)]) if len(widths) else 0.0
+            offset, seq = styles[i % len(styles)] if len(styles) else (0, None)
+            dash = (offset, seq)
+            self._path_item(path, trans, fill, stroke, lw, "-" if not seq else "--", dash, clip)
+
+    def quadmesh(self, q):
+        q.update_scalarmappable()
+        coords = q.get_coordinates()
+        ny, nx = coords.shape[0] - 1, coords.shape[1] - 1
+        pts = self.flip(q.get_transform().transform(coords.reshape(-1, 2)))
+        colors = np.asarray(q.get_facecolor())
+        if len(colors) != nx * ny:
+            colors = np.broadcast_to(colors[:1], (nx * ny, 4))
+        self.items.append({"k": "quads", "xy": _f32(pts), "nx": nx, "ny": ny,
+                           "rgba": np.ascontiguousarray(np.round(colors * 255), dtype=np.uint8).tobytes(),
+                           "clip": self.clip(q)})
+
+    # -- containers -----------------------------------------------------------------------------
+    def axes(self, ax):
+        if ax.axison and ax.patch.get_visible():
+            self.patch(ax.patch)
+        children = [a for a in ax.get_children() if a is not ax.patch]
+        if not ax.axison:
+            children = [a for a in children if not isinstance(a, Spine) and a not in (ax.xaxis, ax.yaxis)]
+        order = sorted(enumerate(children), key=lambda ka: (ka[1].get_zorder(), ka[0]))
+        for _, a in order:
+            if a is ax.xaxis or a is ax.yaxis:
+                if a.get_visible():
+                    self.axis(a)
+            else:
+                self.artist(a)
+
+    def axis(self, axis):
+        key = _axis_key(axis)
+        cached = self.cache.get(id(axis))
+        if cached is not None and cached[0] == key:
+            self.items.extend(cached[1])  # the same limits, ticks and labels as the last scene
+            return
+        first = len(self.items)
+        self._axis(axis)
+        self.cache[id(axis)] = (key, self.items[first:])
+
+    def _axis(self, axis):
+        ticks = axis._update_ticks()
+        group = f"axis{id(axis)}"
+        for tick in ticks:
+            for line in (tick.gridline, tick.tick1line, tick.tick2line):
+                if line.get_visible():
+                    self.line(line)
+            for label in (tick.label1, tick.label2):
+                if label.get_visible():
+                    self.text(label, group=group)
+        self.axis_label(axis, group)
+        offset = axis.offsetText
+        if offset.get_visible() and offset.get_text():
+            self.offset_text(axis, group)
+
+    def axis_label(self, axis, group):
+        lab = axis.label
+        if not lab.get_visible() or not lab.get_text():
+            return
+        bbox = axis.axes.bbox
+        pad = axis.labelpad * self.px_per_pt
+        side = axis.get_label_position()
+        if axis.axis_name == "x":
+            edge = bbox.y0 if side == "bottom" else bbox.y1
+            x, y = lab.get_transform().transform(lab.get_position())[0], edge
+        else:
+            edge = bbox.x0 if side == "left" else bbox.x1
+            x, y = edge, lab.get_transform().transform(lab.get_position())[1]
+        self.text(lab, xy=(x, y))
+        item = self.items[-1]
+        # placed by the browser beyond the tick labels of the same axis, as matplotlib does at a draw
+        item["beyond"] = {"group": group, "side": side, "pad": pad}
+        item["va"], item["ha"] = {"bottom": ("top", "center"), "top": ("bottom", "center"),
+                                  "left": ("bottom", "center"), "right": ("top", "center")}[side]
+        item["mode"] = "anchor"
+
+    def offset_text(self, axis, group):
+        t = axis.offsetText
+        bbox = axis.axes.bbox
+        if axis.axis_name == "y":
+            x = bbox.x0 if axis.get_ticks_position() != "right" else bbox.x1
+            self.text(t, xy=(x, bbox.y1 + 2 * self.px_per_pt))
+            self.items[-1].update(ha="left" if axis.get_ticks_position() != "right" else "right", va="bottom")
+        else:
+            self.text(t, xy=(bbox.x1, bbox.y0))
+            self.items[-1].update(ha="right", va="top", beyond={"group": group, "side": "bottom", "pad": 0.0})
+
+    def legend(self, leg):
+        fs = leg._fontsize * self.px_per_pt
+        entries = []
+        for handle, text in zip(leg.legend_handles, leg.texts):
+            if handle is None or not text.get_visible():
+                continue
+            entry = {"lines": text_runs(text.get_text()), "color": css(text.get_color())}
+            if isinstance(handle, Line2D):
+                ls = handle.get_linestyle()
+                entry["line"] = {
+                    "stroke": css(handle.get_color(), handle.get_alpha()) if ls not in ("None", " ", "", "none") else None,
+                    "lw": handle.get_linewidth() * self.px_per_pt,
+                    "dash": _dashes(handle._dash_pattern, self.px_per_pt) if ls != "-" else None,
+                    "marker": str(handle.get_marker()) if handle.get_marker() not in (None, "None", "none", "", " ") else None,
+                    "size": handle.get_markersize() * self.px_per_pt,
+                    "fill": css(handle.get_markerfacecolor(), handle.get_alpha()),
+                    "mstroke": css(handle.get_markeredgecolor(), handle.get_alpha()),
+                    "mlw": handle.get_markeredgewidth() * self.px_per_pt}
+            elif isinstance(handle, (Patch, Collection)):
+                face = handle.get_facecolor()
+                edge = handle.get_edgecolor()
+                if isinstance(handle, Collection):
+                    face = face[0] if len(face) else "none"
+                    edge = edge[0] if len(edge) else "none"
+                lw = handle.get_linewidth()
+                lw = float(np.ravel(lw)[0]) if np.size(lw) else 0.0
+                entry["patch"] = {"fill": css(face), "stroke": css(edge), "lw": lw * self.px_per_pt}
+            else:
+                self.skipped.append(f"legend handle {type(handle).__name__}")
+            entries.append(entry)
+        box = leg.get_bbox_to_anchor()
+        x0, y0, x1, y1 = box.extents
+        frame = leg.legendPatch
+        title = leg.get_title()
+        self.items.append({
+            "k": "legend", "entries": entries, "size": fs, "loc": int(leg._loc) if not isinstance(leg._loc, tuple) else 0,
+            "anchor": [float(x0), float(self.h - y1), float(x1 - x0), float(y1 - y0)],
+            "ncols": int(leg._ncols), "borderpad": leg.borderpad, "labelspacing": leg.labelspacing,
+            "handlelength": leg.handlelength, "handleheight": leg.handleheight,
+            "handletextpad": leg.handletextpad, "columnspacing": leg.columnspacing,
+            "borderaxespad": leg.borderaxespad,
+            "frame": {"fill": css(frame.get_facecolor()), "stroke": css(frame.get_edgecolor()),
+                      "lw": frame.get_linewidth() * self.px_per_pt} if leg.get_frame_on() else None,
+            "title": text_runs(title.get_text()) if title.get_visible() and title.get_text() else None,
+            "fixed": [float(v) for v in leg._loc] if isinstance(leg._loc, tuple) else None,
+        })
+
+    def figure(self):
+        fig = self.fig
+        if fig.patch.get_visible():
+            self.patch(fig.patch)
+        children = [a for a in fig.get_children() if a is not fig.patch]
+        order = sorted(enumerate(children), key=lambda ka: (ka[1].get_zorder(), ka[0]))
+        for _, a in order:
+            self.artist(a)
+
+
+def _simplified(pts):
+    """A long polyline with the points dropped that no pixel would show (matplotlib's own path
+    simplification, as Agg applies it; ``path.simplify_threshold``); NaN gaps are kept."""
+    if len(pts) < 256 or not np.all(np.isfinite(pts)):
+        return pts
+    cleaned = Path(pts).cleaned(simplify=True)
+    keep = cleaned.codes != Path.STOP
+    return cleaned.vertices[keep]
+
+
+def _steps(pts, style):
+    """The corners of a step line (``drawstyle='steps-*'``) in pixels."""
+    x, y = pts[:, 0], pts[:, 1]
+    n = len(x)
+    out = np.empty((2 * n - 1, 2))
+    if style in ("steps", "steps-pre"):
+        out[0::2] = pts
+        out[1::2, 0], out[1::2, 1] = x[:-1], y[1:]
+    elif style == "steps-post":
+        out[0::2] = pts
+        out[1::2, 0], out[1::2, 1] = x[1:], y[:-1]
+    else:  # steps-mid
+        return pts
+    return out
+
+
+def figure_scene(fig, cache=None):
+    """The scene of ``fig`` for the browser (a dict with bytes arrays; see the module docstring).
+
+    Returns ``{"width", "height", "items", "skipped"}``. Each item's ``"k"``:
+    ``path`` (a polyline, NaN breaks it), ``poly`` (subpaths from ``starts``,
+    filled and/or stroked), ``markers``, ``quads`` (a quadrilateral mesh with
+    one colour a cell), ``text`` (lines of runs; ``beyond`` places an axis
+    label past its tick labels) and ``legend`` (entries laid out in the
+    browser at matplotlib's location code and paddings, in font sizes).
+
+    ``cache`` (a dict kept between calls for the same figure) keeps each
+    axis's ticks and labels while its limits and looks stay: a slider change
+    that keeps an axis then costs nothing for it.
+    """
+    scene = _Scene(fig, cache)
+    scene.figure()
+    return {"width": float(fig.bbox.width), "height": float(fig.bbox.height), "items": scene.items,
+            "skipped": sorted(set(scene.skipped))}

@@ -1,0 +1,420 @@
+// Draws a live figure's scene (crane/figures/scene.py) on a canvas, in the browser.
+// The kernel sends what matplotlib would draw, in pixels; this file only paints it:
+// paths, markers, text (measured here), legends laid out from matplotlib's paddings.
+// Each new scene is painted off screen and then copied in one drawImage, so a student
+// never sees half a frame.
+
+const FONT = '"DejaVu Sans", "Bitstream Vera Sans", Verdana, Geneva, "Helvetica Neue", Arial, sans-serif';
+const ITALIC = 1, SUB = 2, SUP = 4, BOLD = 8, ACCENT = 16;
+// DejaVu Sans: the height of "l" above the baseline and of "p" below it [em], as matplotlib sizes a line
+const ASC = 0.76, DESC = 0.24;
+
+function floats(v) {
+  if (!v) return new Float32Array(0);
+  const buf = v.buffer || v, off = v.byteOffset || 0, len = v.byteLength;
+  if (off % 4) return new Float32Array(buf.slice(off, off + len));
+  return new Float32Array(buf, off, len / 4);
+}
+
+function bytes(v) {
+  const buf = v.buffer || v;
+  return new Uint8Array(buf, v.byteOffset || 0, v.byteLength);
+}
+
+function fontOf(size, flags, weight, style) {
+  const px = (flags & (SUB | SUP)) ? 0.7 * size : size;
+  const italic = (flags & ITALIC) || style === 'italic' || style === 'oblique' ? 'italic ' : '';
+  const bold = (flags & BOLD) || weight === 'bold' || weight === 'heavy' || Number(weight) >= 600 ? 'bold ' : '';
+  return `${italic}${bold}${px.toFixed(2)}px ${FONT}`;
+}
+
+function lineWidth(ctx, runs, t) {
+  let w = 0;
+  for (const [text, flags] of runs) {
+    if (flags & ACCENT) continue;  // drawn over the glyph before it, no width of its own
+    ctx.font = fontOf(t.size, flags, t.weight, t.style);
+    w += ctx.measureText(text).width;
+  }
+  return w;
+}
+
+function drawRuns(ctx, runs, x, baseline, t) {
+  let glyph = 0, slant = 0;  // the width of the last glyph drawn and its italic lean
+  for (const [text, flags] of runs) {
+    ctx.font = fontOf(t.size, flags, t.weight, t.style);
+    const dy = (flags & SUB) ? 0.22 * t.size : (flags & SUP) ? -0.36 * t.size : 0;
+    if (flags & ACCENT) {
+      const w = ctx.measureText(text).width;
+      ctx.fillText(text, x - glyph / 2 - w / 2 + slant, baseline + dy - 0.05 * t.size);
+      continue;
+    }
+    ctx.fillText(text, x, baseline + dy);
+    const width = ctx.measureText(text).width;
+    glyph = text.length > 1 ? ctx.measureText(text[text.length - 1]).width : width;
+    slant = (flags & ITALIC) ? 0.1 * t.size : 0;
+    x += width;
+  }
+}
+
+// A block of text: its size and where its lines go, in its own frame (top left 0, 0).
+function layoutText(ctx, t) {
+  const lh = (t.spacing || 1.2) * t.size;
+  const widths = t.lines.map(runs => lineWidth(ctx, runs, t));
+  const w = Math.max(0, ...widths);
+  const h = (t.lines.length - 1) * lh + (ASC + DESC) * t.size;
+  return {w, h, lh, widths};
+}
+
+function anchorIn(box, ha, va, size, lines, lh) {
+  const ax = ha === 'left' ? box.x0 : ha === 'right' ? box.x1 : (box.x0 + box.x1) / 2;
+  let ay;
+  if (va === 'top') ay = box.y0;
+  else if (va === 'bottom') ay = box.y1;
+  else if (va === 'baseline') ay = box.y0 + ASC * size + (lines - 1) * lh;
+  else if (va === 'center_baseline') ay = box.y0 + (ASC - 0.365) * size;
+  else ay = (box.y0 + box.y1) / 2;
+  return [ax, ay];
+}
+
+function rotate(x, y, c, s) { return [x * c + y * s, -x * s + y * c]; }
+
+// Paints a text item; returns its bounding box on the canvas [x0, y0, x1, y1].
+function drawText(ctx, t) {
+  const {w, h, lh, widths} = layoutText(ctx, t);
+  const rad = (t.rot || 0) * Math.PI / 180, c = Math.cos(rad), s = Math.sin(rad);
+  const local = {x0: 0, y0: 0, x1: w, y1: h};
+  let ox, oy;  // where the frame's origin goes on the canvas
+  if (t.mode === 'anchor' || !t.rot) {
+    const [ax, ay] = anchorIn(local, t.ha, t.va, t.size, t.lines.length, lh);
+    const [rx, ry] = rotate(ax, ay, c, s);
+    ox = t.x - rx; oy = t.y - ry;
+  } else {  // rotate first, then align the rotated box (matplotlib's default rotation mode)
+    const pts = [[0, 0], [w, 0], [w, h], [0, h]].map(([x, y]) => rotate(x, y, c, s));
+    const xs = pts.map(p => p[0]), ys = pts.map(p => p[1]);
+    const box = {x0: Math.min(...xs), x1: Math.max(...xs), y0: Math.min(...ys), y1: Math.max(...ys)};
+    const [ax, ay] = anchorIn(box, t.ha, t.va === 'baseline' || t.va === 'center_baseline' ? 'center' : t.va,
+                              t.size, 1, lh);
+    ox = t.x - ax; oy = t.y - ay;
+  }
+  ctx.save();
+  if (t.clip) { ctx.beginPath(); ctx.rect(...t.clip); ctx.clip(); }
+  ctx.translate(ox, oy);
+  ctx.rotate(-rad);
+  if (t.box) {
+    const pad = t.box.pad * t.size;
+    ctx.beginPath();
+    roundRect(ctx, -pad, -pad, w + 2 * pad, h + 2 * pad, t.box.round ? Math.min(pad, 0.3 * t.size) : 0);
+    if (t.box.fill) { ctx.fillStyle = t.box.fill; ctx.fill(); }
+    if (t.box.stroke && t.box.lw) { ctx.strokeStyle = t.box.stroke; ctx.lineWidth = t.box.lw; ctx.stroke(); }
+  }
+  ctx.fillStyle = t.color || '#000';
+  ctx.textBaseline = 'alphabetic';
+  ctx.textAlign = 'left';
+  const align = t.ma || t.ha;
+  t.lines.forEach((runs, k) => {
+    const dx = align === 'center' ? (w - widths[k]) / 2 : align === 'right' ? w - widths[k] : 0;
+    drawRuns(ctx, runs, dx, ASC * t.size + k * lh, t);
+  });
+  ctx.restore();
+  const corners = [[0, 0], [w, 0], [w, h], [0, h]].map(([x, y]) => {
+    const [rx, ry] = rotate(x, y, c, s);
+    return [ox + rx, oy + ry];
+  });
+  const xs = corners.map(p => p[0]), ys = corners.map(p => p[1]);
+  return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+}
+
+function roundRect(ctx, x, y, w, h, r) {
+  if (!r) { ctx.rect(x, y, w, h); return; }
+  ctx.moveTo(x + r, y);
+  ctx.arcTo(x + w, y, x + w, y + h, r);
+  ctx.arcTo(x + w, y + h, x, y + h, r);
+  ctx.arcTo(x, y + h, x, y, r);
+  ctx.arcTo(x, y, x + w, y, r);
+  ctx.closePath();
+}
+
+const CAPS = {butt: 'butt', round: 'round', projecting: 'square'};
+
+function stroke(ctx, item) {
+  ctx.strokeStyle = item.stroke;
+  ctx.lineWidth = item.lw;
+  ctx.setLineDash(item.dash || []);
+  ctx.lineCap = CAPS[item.cap] || 'butt';
+  ctx.lineJoin = item.join === 'miter' ? 'miter' : item.join === 'bevel' ? 'bevel' : 'round';
+  ctx.stroke();
+}
+
+function tracePolyline(ctx, xy, from, to) {
+  let pen = false;
+  for (let i = from; i < to; i++) {
+    const x = xy[2 * i], y = xy[2 * i + 1];
+    if (!Number.isFinite(x) || !Number.isFinite(y)) { pen = false; continue; }
+    if (pen) ctx.lineTo(x, y); else { ctx.moveTo(x, y); pen = true; }
+  }
+}
+
+function withClip(ctx, clip, paint) {
+  ctx.save();
+  if (clip) { ctx.beginPath(); ctx.rect(...clip); ctx.clip(); }
+  paint();
+  ctx.restore();
+}
+
+function drawPath(ctx, item) {
+  const xy = floats(item.xy);
+  withClip(ctx, item.clip, () => {
+    ctx.beginPath();
+    tracePolyline(ctx, xy, 0, xy.length / 2);
+    stroke(ctx, item);
+  });
+}
+
+function drawPoly(ctx, item) {
+  const xy = floats(item.xy), n = xy.length / 2, starts = item.starts;
+  withClip(ctx, item.clip, () => {
+    ctx.beginPath();
+    starts.forEach((start, k) => tracePolyline(ctx, xy, start, k + 1 < starts.length ? starts[k + 1] : n));
+    if (item.fill) { ctx.fillStyle = item.fill; ctx.fill(); }
+    if (item.stroke) stroke(ctx, item);
+  });
+}
+
+// One marker of matplotlib's shapes at (x, y), size [px] as matplotlib's markersize.
+function traceMarker(ctx, m, x, y, size) {
+  const r = size / 2;
+  const poly = pts => { pts.forEach(([px, py], k) => k ? ctx.lineTo(x + px, y + py) : ctx.moveTo(x + px, y + py)); ctx.closePath(); };
+  switch (m) {
+    case 'o': ctx.moveTo(x + r, y); ctx.arc(x, y, r, 0, 2 * Math.PI); return true;
+    case '.': ctx.moveTo(x + r / 2, y); ctx.arc(x, y, r / 2, 0, 2 * Math.PI); return true;
+    case 's': poly([[-r, -r], [r, -r], [r, r], [-r, r]]); return true;
+    case 'D': poly([[0, -r * 1.414], [r * 1.414, 0], [0, r * 1.414], [-r * 1.414, 0]]); return true;
+    case 'd': poly([[0, -r * 1.414], [r * 0.85, 0], [0, r * 1.414], [-r * 0.85, 0]]); return true;
+    case 'v': poly([[-r, -r], [r, -r], [0, r]]); return true;
+    case '^': poly([[-r, r], [r, r], [0, -r]]); return true;
+    case '<': poly([[r, -r], [r, r], [-r, 0]]); return true;
+    case '>': poly([[-r, -r], [-r, r], [r, 0]]); return true;
+    case 'p': case 'h': case '*': case 'P': case 'X': case '8': {
+      const k = m === 'p' ? 5 : m === '*' ? 10 : m === '8' ? 8 : 6, pts = [];
+      for (let i = 0; i < k; i++) {
+        const a = -Math.PI / 2 + 2 * Math.PI * i / k, rr = m === '*' && i % 2 ? r * 0.4 : r;
+        pts.push([rr * Math.cos(a), rr * Math.sin(a)]);
+      }
+      poly(pts); return true;
+    }
+    case 'x': ctx.moveTo(x - r, y - r); ctx.lineTo(x + r, y + r); ctx.moveTo(x - r, y + r); ctx.lineTo(x + r, y - r); return false;
+    case '+': ctx.moveTo(x - r, y); ctx.lineTo(x + r, y); ctx.moveTo(x, y - r); ctx.lineTo(x, y + r); return false;
+    case '|': ctx.moveTo(x, y - r); ctx.lineTo(x, y + r); return false;
+    case '_': ctx.moveTo(x - r, y); ctx.lineTo(x + r, y); return false;
+    // matplotlib's tick markers TICKLEFT, TICKRIGHT, TICKUP, TICKDOWN: a stroke of length size from the point
+    case '0': ctx.moveTo(x, y); ctx.lineTo(x - size, y); return false;
+    case '1': ctx.moveTo(x, y); ctx.lineTo(x + size, y); return false;
+    case '2': ctx.moveTo(x, y); ctx.lineTo(x, y - size); return false;
+    case '3': ctx.moveTo(x, y); ctx.lineTo(x, y + size); return false;
+    default: ctx.moveTo(x + r, y); ctx.arc(x, y, r, 0, 2 * Math.PI); return true;
+  }
+}
+
+function drawMarkers(ctx, item) {
+  const xy = floats(item.xy);
+  withClip(ctx, item.clip, () => {
+    for (let i = 0; i < xy.length / 2; i++) {
+      const x = xy[2 * i], y = xy[2 * i + 1];
+      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+      paintMarker(ctx, item.marker, x, y, item.size, item.fill, item.stroke, item.lw);
+    }
+  });
+}
+
+function paintMarker(ctx, marker, x, y, size, fill, strokeColor, lw) {
+  ctx.beginPath();
+  const closed = traceMarker(ctx, marker, x, y, size);
+  if (closed && fill) { ctx.fillStyle = fill; ctx.fill(); }
+  if (strokeColor && lw > 0) {
+    ctx.setLineDash([]);
+    ctx.strokeStyle = strokeColor;
+    ctx.lineWidth = lw;
+    ctx.lineCap = 'butt';
+    ctx.lineJoin = 'miter';
+    ctx.stroke();
+  } else if (!closed && fill) {
+    ctx.strokeStyle = fill; ctx.lineWidth = 1; ctx.stroke();
+  }
+}
+
+function drawQuads(ctx, item) {
+  const xy = floats(item.xy), rgba = bytes(item.rgba), nx = item.nx, ny = item.ny;
+  withClip(ctx, item.clip, () => {
+    ctx.lineWidth = 0.6;
+    ctx.setLineDash([]);
+    for (let j = 0; j < ny; j++) {
+      for (let i = 0; i < nx; i++) {
+        const c = 4 * (j * nx + i);
+        if (!rgba[c + 3]) continue;
+        const color = `rgba(${rgba[c]},${rgba[c + 1]},${rgba[c + 2]},${rgba[c + 3] / 255})`;
+        const a = j * (nx + 1) + i, b = a + 1, d = a + nx + 1, e = d + 1;
+        ctx.beginPath();
+        ctx.moveTo(xy[2 * a], xy[2 * a + 1]);
+        ctx.lineTo(xy[2 * b], xy[2 * b + 1]);
+        ctx.lineTo(xy[2 * e], xy[2 * e + 1]);
+        ctx.lineTo(xy[2 * d], xy[2 * d + 1]);
+        ctx.closePath();
+        ctx.fillStyle = color; ctx.strokeStyle = color;  // the stroke closes the seams between cells
+        ctx.fill(); ctx.stroke();
+      }
+    }
+  });
+}
+
+// A legend laid out as matplotlib does (its paddings are in font sizes), at its location code.
+function drawLegend(ctx, item) {
+  const fs = item.size, t = {size: fs, weight: 'normal', style: 'normal', spacing: 1.2};
+  const entries = item.entries;
+  if (!entries.length) return null;
+  const ncols = Math.max(1, Math.min(item.ncols || 1, entries.length));
+  const perCol = Math.ceil(entries.length / ncols);
+  const cols = [];
+  for (let k = 0; k < ncols; k++) cols.push(entries.slice(k * perCol, (k + 1) * perCol));
+  const textH = e => layoutText(ctx, {...t, lines: e.lines}).h;
+  const rowH = e => Math.max(textH(e), item.handleheight * fs);
+  const colW = cols.map(col => item.handlelength * fs + item.handletextpad * fs
+                                + Math.max(...col.map(e => layoutText(ctx, {...t, lines: e.lines}).w)));
+  const colH = cols.map(col => col.reduce((s, e) => s + rowH(e), 0) + (col.length - 1) * item.labelspacing * fs);
+  let titleBox = null;
+  if (item.title) titleBox = layoutText(ctx, {...t, lines: item.title});
+  const innerW = Math.max(colW.reduce((a, b) => a + b, 0) + (ncols - 1) * item.columnspacing * fs,
+                          titleBox ? titleBox.w : 0);
+  const innerH = Math.max(...colH) + (titleBox ? titleBox.h + item.labelspacing * fs : 0);
+  const pad = item.borderpad * fs, W = innerW + 2 * pad, H = innerH + 2 * pad;
+  const [ax, ay, aw, ah] = item.anchor, gap = item.borderaxespad * fs;
+  const loc = item.loc || 1;
+  const right = [1, 4, 5, 7].includes(loc), left = [2, 3, 6].includes(loc);
+  const upper = [1, 2, 9].includes(loc), lower = [3, 4, 8].includes(loc);
+  const x = right ? ax + aw - gap - W : left ? ax + gap : ax + aw / 2 - W / 2;
+  const y = upper ? ay + gap : lower ? ay + ah - gap - H : ay + ah / 2 - H / 2;
+  if (item.frame) {
+    ctx.beginPath();
+    roundRect(ctx, x, y, W, H, 0.2 * fs);
+    if (item.frame.fill) { ctx.fillStyle = item.frame.fill; ctx.fill(); }
+    if (item.frame.stroke && item.frame.lw) {
+      ctx.setLineDash([]); ctx.strokeStyle = item.frame.stroke; ctx.lineWidth = item.frame.lw; ctx.stroke();
+    }
+  }
+  let top = y + pad;
+  if (titleBox) {
+    drawText(ctx, {...t, lines: item.title, x: x + W / 2, y: top, ha: 'center', va: 'top', color: '#000'});
+    top += titleBox.h + item.labelspacing * fs;
+  }
+  let cx = x + pad;
+  cols.forEach((col, k) => {
+    let cy = top;
+    for (const e of col) {
+      const h = rowH(e), mid = cy + h / 2, hx = cx, hw = item.handlelength * fs;
+      if (e.line) {
+        const l = e.line;
+        if (l.stroke && l.lw > 0) {
+          ctx.beginPath(); ctx.moveTo(hx, mid); ctx.lineTo(hx + hw, mid);
+          stroke(ctx, {stroke: l.stroke, lw: l.lw, dash: l.dash, cap: 'butt', join: 'round'});
+        }
+        if (l.marker) paintMarker(ctx, l.marker, hx + hw / 2, mid, l.size, l.fill, l.mstroke, l.mlw);
+      } else if (e.patch) {
+        const ph = 0.7 * fs;
+        ctx.beginPath(); ctx.rect(hx, mid - ph / 2, hw, ph);
+        if (e.patch.fill) { ctx.fillStyle = e.patch.fill; ctx.fill(); }
+        if (e.patch.stroke && e.patch.lw) {
+          ctx.setLineDash([]); ctx.strokeStyle = e.patch.stroke; ctx.lineWidth = e.patch.lw; ctx.stroke();
+        }
+      }
+      drawText(ctx, {...t, lines: e.lines, x: hx + hw + item.handletextpad * fs, y: mid, ha: 'left', va: 'center',
+                     color: e.color || '#000'});
+      cy += h + item.labelspacing * fs;
+    }
+    cx += colW[k] + item.columnspacing * fs;
+  });
+  return [x, y, x + W, y + H];
+}
+
+function placeBeyond(item, groups) {
+  const g = groups[item.beyond.group], pad = item.beyond.pad;
+  const t = {...item};
+  if (item.beyond.side === 'bottom') t.y = Math.max(item.y, g ? g[3] : -Infinity) + pad;
+  else if (item.beyond.side === 'top') t.y = Math.min(item.y, g ? g[1] : Infinity) - pad;
+  else if (item.beyond.side === 'left') t.x = Math.min(item.x, g ? g[0] : Infinity) - pad;
+  else t.x = Math.max(item.x, g ? g[2] : -Infinity) + pad;
+  return t;
+}
+
+function paint(ctx, scene) {
+  const groups = {}, texts = [];
+  ctx.clearRect(0, 0, scene.width, scene.height);
+  for (const item of scene.items) {
+    switch (item.k) {
+      case 'path': drawPath(ctx, item); break;
+      case 'poly': drawPoly(ctx, item); break;
+      case 'markers': drawMarkers(ctx, item); break;
+      case 'quads': drawQuads(ctx, item); break;
+      case 'legend': {
+        drawLegend(ctx, item);
+        for (const e of item.entries) texts.push(e.lines.map(r => r.map(x => x[0]).join('')).join(' '));
+        break;
+      }
+      case 'text': {
+        const t = item.beyond ? placeBeyond(item, groups) : item;
+        const box = drawText(ctx, t);
+        if (item.group !== undefined) {
+          const g = groups[item.group];
+          groups[item.group] = g ? [Math.min(g[0], box[0]), Math.min(g[1], box[1]),
+                                    Math.max(g[2], box[2]), Math.max(g[3], box[3])] : box;
+        }
+        texts.push(item.lines.map(r => r.map(x => x[0]).join('')).join(' '));
+        break;
+      }
+    }
+  }
+  return texts;
+}
+
+function render({model, el}) {
+  const box = document.createElement('div');
+  box.className = 'crane-figure';
+  const canvas = document.createElement('canvas');
+  canvas.setAttribute('role', 'img');
+  box.appendChild(canvas);
+  el.appendChild(box);
+  const off = document.createElement('canvas');
+  let frames = 0;
+
+  function draw() {
+    const scene = model.get('scene');
+    if (!scene || !scene.items) return;
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.round(scene.width), h = Math.round(scene.height);
+    for (const c of [canvas, off]) {
+      if (c.width !== Math.round(w * dpr) || c.height !== Math.round(h * dpr)) {
+        c.width = Math.round(w * dpr); c.height = Math.round(h * dpr);
+      }
+    }
+    canvas.style.width = `${w}px`; canvas.style.height = `${h}px`;
+    box.style.width = `${w}px`;
+    const start = performance.now();
+    const octx = off.getContext('2d');
+    octx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const texts = paint(octx, scene);
+    const ctx = canvas.getContext('2d');
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    ctx.drawImage(off, 0, 0);
+    frames += 1;
+    // what the figure says, for screen readers and for the tests that read it
+    canvas.setAttribute('aria-label', texts.join(' | '));
+    box.dataset.frames = String(frames);
+    box.dataset.frame = String(model.get('frame'));
+    box.dataset.paintMs = (performance.now() - start).toFixed(1);
+  }
+
+  model.on('change:scene', draw);
+  draw();
+  return () => model.off('change:scene', draw);
+}
+
+export default {render};
