@@ -781,7 +781,8 @@ FRAMES_SCRIPT = r"""
       const px = new Uint32Array(this.getImageData(0, 0, this.canvas.width, this.canvas.height).data.buffer);
       let h = 2166136261 >>> 0;
       for (let i = 0; i < px.length; i += 3) h = Math.imul(h ^ px[i], 16777619) >>> 0;
-      rec.frames.push([t, h]);
+      const k = rec.figEl.dataset ? parseFloat(rec.figEl.dataset.kernelMs) : NaN;  // a live figure's kernel time
+      rec.frames.push([t, h, Number.isFinite(k) ? k : null]);
     }
     return out;
   };
@@ -846,25 +847,28 @@ def frame_stats(rec, before_hash=None):
       the repaint that first showed the final picture (0 when it was shown
       before the release);
     - ``repaints``: repaints during the drag (down to up) that showed a new picture;
-    - ``identical_after``: repaints after the final picture that repeat it.
+    - ``identical_after``: repaints after the final picture that repeat it;
+    - ``kernel_ms``: a live figure's kernel-side time of each change painted (update and scene).
     """
     frames, up = rec["frames"], rec["up"][-1] if rec["up"] else None
     down = rec["down"][0] if rec["down"] else None
     last_input = max([*(rec["moves"] or [0]), up or 0])
     changed, previous = [], before_hash
-    for t, h in frames:
+    for t, h, *_ in frames:
         if h != previous:
             changed.append((t, h))
         previous = h
     final_hash = frames[-1][1] if frames else before_hash
     final_t = next((t for t, h in reversed(changed) if h == final_hash), None)
-    after = [t for t, _ in frames if up is not None and t >= up]
+    after = [t for t, *_ in frames if up is not None and t >= up]
+    kernel = [f[2] for f in frames if len(f) > 2 and f[2] is not None]
     return {
         "first_ms": (after[0] - up) if after else None,
         "final_ms": max(final_t - last_input, 0.0) if final_t is not None else 0.0,
         "repaints": sum(1 for t, _ in changed if down is not None and down <= t <= (up or t)),
         "frames": len(frames),
-        "identical_after": sum(1 for t, h in frames if final_t is not None and t > final_t and h == final_hash),
+        "identical_after": sum(1 for t, h, *_ in frames if final_t is not None and t > final_t and h == final_hash),
+        "kernel_ms": kernel,
         "drag_ms": (up - down) if up is not None and down is not None else None,
         "final_hash": final_hash,
     }

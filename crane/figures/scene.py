@@ -209,6 +209,8 @@ class _Scene:
     def __init__(self, fig, cache=None):
         self.cache = {} if cache is None else cache
         self.fig = fig
+        self.fig_key = (tuple(fig.bbox.bounds), fig.dpi)
+        self._axes_keys = {}
         self.h = fig.bbox.height
         self.px_per_pt = fig.dpi / 72.0
         self.items, self.skipped, self._renderer = [], [], None
@@ -218,6 +220,15 @@ class _Scene:
         if self._renderer is None:
             self._renderer = self.fig.canvas.get_renderer()
         return self._renderer
+
+    def axes_key(self, ax):
+        """The limits and the place of ``ax`` (None for none): what moves its artists' pixels."""
+        if ax is None:
+            return None
+        key = self._axes_keys.get(id(ax))
+        if key is None:
+            key = self._axes_keys[id(ax)] = (tuple(ax.viewLim.bounds), tuple(ax.bbox.bounds))
+        return key
 
     def flip(self, xy):
         xy = np.asarray(xy, dtype=float).reshape(-1, 2).copy()
@@ -235,11 +246,33 @@ class _Scene:
 
     # -- artists --------------------------------------------------------------------------------
     def artist(self, a, group=None):
-        if not a.get_visible():
-            return
+        """Add ``a``'s items, from the cache when neither it nor its axes changed since the last scene.
+
+        matplotlib marks an artist stale whenever one of its properties is set
+        (``set_data``, ``set_text``, a colour...); the scene marks it fresh once
+        translated. What moves an artist without making it stale (its axes'
+        limits or place, the figure's size) is in the cache key.
+        """
         if isinstance(a, Axes):
-            self.axes(a)
-        elif isinstance(a, Legend):
+            if a.get_visible():
+                self.axes(a)
+            return
+        key = (a.get_visible(), self.fig_key, self.axes_key(a.axes))
+        cached = self.cache.get(id(a))
+        if cached is not None and cached[0] == key and not a.stale:
+            self.items.extend(cached[1])
+            self.skipped.extend(cached[2])
+            return
+        first, skipped = len(self.items), len(self.skipped)
+        if a.get_visible():
+            self._artist(a, group)
+        for item in self.items[first:]:
+            _compact(item)
+        self.cache[id(a)] = (key, self.items[first:], self.skipped[skipped:])
+        a.stale = False
+
+    def _artist(self, a, group=None):
+        if isinstance(a, Legend):
             self.legend(a)
         elif isinstance(a, Line2D):
             self.line(a)
@@ -337,6 +370,12 @@ class _Scene:
                         css(p.get_edgecolor()), p.get_linewidth(), p.get_linestyle(), p._dash_pattern,
                         self.clip(p), join=p.get_joinstyle())
 
+    def background(self, p):
+        first = len(self.items)
+        self.patch(p)
+        for item in self.items[first:]:
+            _compact(item)
+
     def spine(self, s):
         if s.spine_type in ("left", "right", "top", "bottom"):
             s._adjust_location()
@@ -397,7 +436,7 @@ class _Scene:
     # -- containers -----------------------------------------------------------------------------
     def axes(self, ax):
         if ax.axison and ax.patch.get_visible():
-            self.patch(ax.patch)
+            self.background(ax.patch)
         children = [a for a in ax.get_children() if a is not ax.patch]
         if not ax.axison:
             children = [a for a in children if not isinstance(a, Spine) and a not in (ax.xaxis, ax.yaxis)]
@@ -411,13 +450,15 @@ class _Scene:
 
     def axis(self, axis):
         key = _axis_key(axis)
-        cached = self.cache.get(id(axis))
+        cached = self.cache.get(("axis", id(axis)))
         if cached is not None and cached[0] == key:
             self.items.extend(cached[1])  # the same limits, ticks and labels as the last scene
             return
         first = len(self.items)
         self._axis(axis)
-        self.cache[id(axis)] = (key, self.items[first:])
+        for item in self.items[first:]:
+            _compact(item)
+        self.cache[("axis", id(axis))] = (key, self.items[first:])
 
     def _axis(self, axis):
         ticks = axis._update_ticks()
@@ -516,7 +557,7 @@ class _Scene:
     def figure(self):
         fig = self.fig
         if fig.patch.get_visible():
-            self.patch(fig.patch)
+            self.background(fig.patch)
         children = [a for a in fig.get_children() if a is not fig.patch]
         order = sorted(enumerate(children), key=lambda ka: (ka[1].get_zorder(), ka[0]))
         for _, a in order:
@@ -531,6 +572,23 @@ def _simplified(pts):
     cleaned = Path(pts).cleaned(simplify=True)
     keep = cleaned.codes != Path.STOP
     return cleaned.vertices[keep]
+
+
+#: Values the browser takes when a key is missing (figure_view.js): not sent.
+_DEFAULTS = {"clip": None, "dash": None, "ma": None, "style": "normal", "weight": "normal", "mode": "default",
+             "rot": 0.0, "spacing": 1.2, "fill": None, "stroke": None, "box": None}
+
+
+def _compact(item):
+    """Leave out what the browser assumes anyway and round pixel positions to 0.01 px (a smaller
+    message; done in place, so a cached item is compacted once)."""
+    for key in [k for k, v in item.items() if k in _DEFAULTS and v == _DEFAULTS[k]]:
+        del item[key]
+    for key in ("x", "y", "size", "lw"):
+        if key in item:
+            item[key] = round(item[key], 2)
+    if "clip" in item:
+        item["clip"] = [round(v, 2) for v in item["clip"]]
 
 
 def _steps(pts, style):

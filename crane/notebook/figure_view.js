@@ -374,6 +374,17 @@ function paint(ctx, scene) {
   return texts;
 }
 
+// The arrays of a message's items: {"$buffer": k} -> the k-th binary buffer.
+function unpack(items, buffers) {
+  for (const item of items) {
+    for (const key of ['xy', 'rgba']) {
+      const ref = item[key];
+      if (ref && ref.$buffer !== undefined) item[key] = buffers[ref.$buffer];
+    }
+  }
+  return items;
+}
+
 function render({model, el}) {
   const box = document.createElement('div');
   box.className = 'crane-figure';
@@ -382,10 +393,9 @@ function render({model, el}) {
   box.appendChild(canvas);
   el.appendChild(box);
   const off = document.createElement('canvas');
-  let frames = 0;
+  let frames = 0, scene = model.get('first_scene'), pending = null;
 
   function draw() {
-    const scene = model.get('scene');
     if (!scene || !scene.items) return;
     const dpr = window.devicePixelRatio || 1;
     const w = Math.round(scene.width), h = Math.round(scene.height);
@@ -400,21 +410,51 @@ function render({model, el}) {
     const octx = off.getContext('2d');
     octx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const texts = paint(octx, scene);
-    const ctx = canvas.getContext('2d');
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, canvas.width, canvas.height);
-    ctx.drawImage(off, 0, 0);
     frames += 1;
     // what the figure says, for screen readers and for the tests that read it
     canvas.setAttribute('aria-label', texts.join(' | '));
     box.dataset.frames = String(frames);
-    box.dataset.frame = String(model.get('frame'));
+    box.dataset.frame = String(scene.frame);
     box.dataset.paintMs = (performance.now() - start).toFixed(1);
+    box.dataset.kernelMs = Number(scene.kernel_ms || 0).toFixed(1);
+    box.__craneScene = scene;  // what is painted, for the tests that read the figure
+    const ctx = canvas.getContext('2d');
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    ctx.drawImage(off, 0, 0);
   }
 
-  model.on('change:scene', draw);
+  // paint at once; a second message within the same display frame waits for the next one
+  let last = -Infinity;
+  function schedule() {
+    const now = performance.now();
+    if (now - last > 12 && pending === null) { last = now; draw(); return; }
+    if (pending === null) pending = requestAnimationFrame(() => { pending = null; last = performance.now(); draw(); });
+  }
+
+  function onMessage(msg, buffers) {
+    if (!msg || !msg.kind) return;
+    if (msg.kind === 'full') {
+      scene = {frame: msg.frame, width: msg.width, height: msg.height, kernel_ms: msg.kernel_ms,
+               items: unpack(msg.items, buffers)};
+    } else if (msg.kind === 'patch') {
+      if (!scene || scene.frame !== msg.base || scene.items.length !== msg.n) {
+        model.send({kind: 'resend'});  // missed a frame: ask for all of it
+        return;
+      }
+      const items = scene.items.slice();
+      unpack(msg.items, buffers).forEach((item, j) => { items[msg.index[j]] = item; });
+      scene = {...scene, frame: msg.frame, kernel_ms: msg.kernel_ms, items};
+    } else {
+      return;
+    }
+    schedule();
+  }
+
+  model.on('msg:custom', onMessage);
   draw();
-  return () => model.off('change:scene', draw);
+  model.send({kind: 'resend'});  // the figure as it is now, which may be newer than the first scene
+  return () => model.off('msg:custom', onMessage);
 }
 
 export default {render};

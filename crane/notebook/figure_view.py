@@ -2,48 +2,115 @@
 
 :class:`FigureView` is an anywidget whose view (``figure_view.js``) paints
 the scene of :func:`crane.figures.scene.figure_scene` on a canvas. A change
-sends the new scene (a few kB: the lines simplified to what the pixels show)
-and the browser repaints in a few milliseconds; matplotlib neither lays out
-text nor rasterises on a change. The figure object stays the one the
-explorer builds, updates and exports, so the export shows what is on screen.
-It works wherever ipywidgets do (JupyterLab, Notebook 7, Voila), offline:
-the script travels with the widget, nothing is fetched.
+sends only the items that changed (a few kB: the curves simplified to what
+the pixels show, the texts that moved) and the browser repaints in a few
+milliseconds; matplotlib neither lays out text nor rasterises on a change.
+The figure object stays the one the explorer builds, updates and exports, so
+the export shows what is on screen. It works wherever ipywidgets do
+(JupyterLab, Notebook 7, Voila), offline: the script travels with the
+widget, nothing is fetched.
+
+The messages, kernel to browser (custom widget messages; arrays as binary
+buffers, an item's ``"xy"`` or ``"rgba"`` then holds ``{"$buffer": k}``):
+
+- ``{"kind": "full", "frame", "width", "height", "items", "kernel_ms"}``: the whole scene;
+- ``{"kind": "patch", "frame", "base", "n", "index", "items", "kernel_ms"}``:
+  ``items[j]`` replaces item ``index[j]`` of the scene of frame ``base``,
+  which has ``n`` items.
+
+Browser to kernel: ``{"kind": "resend"}`` when a view starts or missed a frame;
+the kernel answers with a full scene.
 """
 from pathlib import Path
+import time
 
 import anywidget
 import traitlets
 
 from crane.figures.scene import figure_scene
 
+#: Keys of a scene item that hold binary arrays.
+BINARY_KEYS = ("xy", "rgba")
+
+
+def pack(items):
+    """Items for a message: their arrays moved into a list of buffers; returns (items, buffers)."""
+    out, buffers = [], []
+    for item in items:
+        if any(key in item for key in BINARY_KEYS):
+            packed = dict(item)
+            for key in BINARY_KEYS:
+                if key in item:
+                    packed[key] = {"$buffer": len(buffers)}
+                    buffers.append(item[key])
+            item = packed
+        out.append(item)
+    return out, buffers
+
 
 class FigureView(anywidget.AnyWidget):
-    """The view of one matplotlib figure; :meth:`show` sends its current state.
+    """The view of one matplotlib figure; :meth:`show` sends what changed since the last call.
 
     Attributes
     ----------
     fig : matplotlib Figure
     scene : dict
-        The last scene sent (synced to the browser).
+        The last scene sent (:func:`crane.figures.scene.figure_scene`).
     frame : int
-        How many scenes were sent (the browser writes it into ``data-frame``).
+        How many scenes were sent (the browser writes the one it shows into ``data-frame``).
+    kernel_ms : float
+        Kernel-side time of the last change [ms]: the explorer's update and
+        this scene (the browser writes it into ``data-kernel-ms``).
+    patched : int
+        Of the items in the last message, how many were sent (all of them in a full scene).
     """
 
     _esm = Path(__file__).with_name("figure_view.js")
     _css = ".crane-figure { line-height: 0; margin: 2px 0; } .crane-figure canvas { display: block; }"
-    scene = traitlets.Dict().tag(sync=True)
-    frame = traitlets.Int(0).tag(sync=True)
+    #: The figure as first sent, so that a view shows it at once (and a saved widget state holds it).
+    first_scene = traitlets.Dict().tag(sync=True)
 
-    def __init__(self, fig, **kwargs):
+    def __init__(self, fig, send=True, **kwargs):
         super().__init__(**kwargs)
         self.fig = fig
-        self._cache = {}  # the axes' parts of the last scene (crane.figures.scene.figure_scene)
-        self.show()
+        self.scene, self.frame, self.kernel_ms, self.patched = None, 0, 0.0, 0
+        self._cache = {}  # the artists' and axes' parts of the last scene (figure_scene)
+        self.on_msg(self._on_view_msg)
+        if send:  # else the owner sends the figure once it has drawn on it
+            self.show()
 
-    def show(self):
-        """Send the figure as it is now; returns the scene."""
-        scene = figure_scene(self.fig, self._cache)
-        with self.hold_sync():
-            self.frame += 1
-            self.scene = scene
+    def show(self, since=None):
+        """Send the figure as it is now (what changed, or all of it); returns the scene.
+
+        ``since``: the ``time.perf_counter()`` at which the change began, for ``kernel_ms``.
+        """
+        start = time.perf_counter() if since is None else since
+        old, scene = self.scene, figure_scene(self.fig, self._cache)
+        self.scene = scene
+        self.frame += 1
+        if not self.first_scene:  # the first one goes as the widget's state
+            self.kernel_ms = 1e3 * (time.perf_counter() - start)
+            self.patched = len(scene["items"])
+            self.first_scene = {**scene, "frame": self.frame, "kernel_ms": self.kernel_ms}
+        elif (old is None or len(old["items"]) != len(scene["items"])
+              or (old["width"], old["height"]) != (scene["width"], scene["height"])):
+            self.kernel_ms = 1e3 * (time.perf_counter() - start)
+            self._send_full()
+        else:
+            index = [k for k, (a, b) in enumerate(zip(old["items"], scene["items"])) if a is not b and a != b]
+            items, buffers = pack([scene["items"][k] for k in index])
+            self.patched = len(index)
+            self.kernel_ms = 1e3 * (time.perf_counter() - start)
+            self.send({"kind": "patch", "frame": self.frame, "base": self.frame - 1, "n": len(scene["items"]),
+                       "index": index, "items": items, "kernel_ms": self.kernel_ms}, buffers)
         return scene
+
+    def _send_full(self):
+        items, buffers = pack(self.scene["items"])
+        self.patched = len(items)
+        self.send({"kind": "full", "frame": self.frame, "width": self.scene["width"],
+                   "height": self.scene["height"], "items": items, "kernel_ms": self.kernel_ms}, buffers)
+
+    def _on_view_msg(self, _widget, content, _buffers):
+        if isinstance(content, dict) and content.get("kind") == "resend" and self.scene is not None:
+            self._send_full()

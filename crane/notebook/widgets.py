@@ -128,6 +128,11 @@ class ExportBar:
             self.status.value = f"<span style='color:#c00'>export failed: {html.escape(str(error))}</span>"
 
 
+#: How long a live figure waits, after a value from the browser, before it updates [s] (see
+#: :meth:`LiveFigure._refresh_soon`).
+ANSWER_FIRST_S = 0.003
+
+
 class LiveFigure:
     """Base of an interactive figure: sliders, a figure, a readout, an export bar.
 
@@ -161,14 +166,22 @@ class LiveFigure:
         self.readout = W.HTML(layout=W.Layout(min_height="3em"))
         self.export_bar = ExportBar(fig, self.describe)
         self.update_times_ms = []
-        self.view = FigureView(fig)
+        self._pending = False
+        self.view = FigureView(fig, send=False)
         for slider in sliders.values():
             slider.observe(self._on_change, names="value")
         for control in controls:  # toggles, dropdowns: re-solve on change too
             control.observe(self._on_change, names="value")
         # the sliders right above the figure they drive; the readout below it
-        self.widget = W.VBox([W.VBox([*sliders.values(), *controls]), self.view, self.readout,
-                              self.export_bar.widget])
+        self._widget = W.VBox([W.VBox([*sliders.values(), *controls]), self.view, self.readout,
+                               self.export_bar.widget])
+
+    @property
+    def widget(self):
+        """What the notebook displays; the figure on it as it is now (subclasses update it after
+        ``__init__`` has built the view)."""
+        self.redraw()
+        return self._widget
 
     # -- for subclasses -------------------------------------------------------
     def update(self):  # pragma: no cover - abstract
@@ -190,20 +203,72 @@ class LiveFigure:
 
     # -- machinery ------------------------------------------------------------
     def _on_change(self, change=None):
+        """A slider or control changed: update now, or, for a value from the browser, right after
+        this message (see :meth:`_refresh_soon`)."""
+        loop = _running_loop()
+        if loop is not None and change is not None and _from_browser(change):
+            self._refresh_soon(loop)
+        else:
+            self._refresh()
+
+    def _refresh_soon(self, loop):
+        """Update once the kernel has answered this message, with the newest values then.
+
+        ipywidgets sends a dragged slider's next value only when the kernel is
+        done with the last one. Answering at once and updating right after
+        lets the next value come while the figure is computed; values that
+        arrive meanwhile are merged into one update (the newest values), so the
+        figure skips what it could not keep up with and never lags behind the
+        hand.
+        """
+        if self._pending:
+            return
+        self._pending = True
+        # a moment first for the kernel's output thread to send the answer to this message (while the
+        # update runs it would wait for the interpreter), so that the browser sends the next value meanwhile
+        loop.call_later(ANSWER_FIRST_S, self._refresh)
+
+    def _refresh(self):
+        self._pending = False
         start = time.perf_counter()
-        self.update()
-        self.redraw()
+        try:
+            self.update()
+            self.redraw(since=start)
+        except Exception as error:  # shown where the student looks, not lost in the kernel's log
+            import html
+
+            self.readout.value = (f"<span style='color:#c00'>could not update the figure: "
+                                  f"{html.escape(type(error).__name__)}: {html.escape(str(error))}</span>")
+            if not _in_ipython():
+                raise
         self.update_times_ms.append(1e3 * (time.perf_counter() - start))
 
-    def redraw(self):
+    def redraw(self, since=None):
         """Send the figure as it is now to the browser (:meth:`FigureView.show`)."""
-        self.view.show()
+        self.view.show(since=since)
 
     def set(self, **values):
         """Set slider values (screen units) as a student would; returns self."""
         for name, value in values.items():
             self.sliders[name].value = value
         return self
+
+
+def _running_loop():
+    """The kernel's running asyncio loop, if this runs inside one (else None)."""
+    import asyncio
+
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
+def _from_browser(change):
+    """True when a trait change came from the browser (ipywidgets holds the property locked while
+    it applies a value the browser sent)."""
+    owner = change.get("owner") if isinstance(change, dict) else getattr(change, "owner", None)
+    return change["name"] in getattr(owner, "_property_lock", {})
 
 
 def _in_ipython():

@@ -1,0 +1,173 @@
+"""The live figures' scene: what the browser draws is the matplotlib figure the export saves.
+
+:func:`crane.figures.scene.figure_scene` turns a figure into pixels and text
+for the browser (``crane/notebook/figure_view.js`` paints them). These tests
+hold the scene against matplotlib itself, computed another way:
+
+- every data line is there, at the pixels matplotlib's transforms give, and the
+  simplified polyline keeps the extremes (the peak a student reads);
+- the tick labels are the ones a real Agg draw makes, at the ticks' pixels;
+- the cached scene equals a scene built from nothing;
+- every explorer of notebooks 01-08 translates completely (nothing skipped);
+- mathtext becomes runs (subscripts, Greek, accents).
+
+The browser side is tested in ``tests/test_browser_drag.py``.
+"""
+import numpy as np
+import pytest
+
+from crane.figures.plotting import live_figure
+from crane.figures.scene import ACCENT, ITALIC, SUB, SUP, figure_scene, text_runs
+
+
+def floats(item):
+    return np.frombuffer(item["xy"], dtype="<f4").reshape(-1, 2)
+
+
+def explorers():
+    from crane.notebook.factor import FactorBars, MapExplorer, SpeedExplorer
+    from crane.notebook.forces import DampingExplorer, ForcesExplorer, GirderIdentityExplorer
+    from crane.notebook.motion import BrakingExplorer, LiftingExplorer, RK4Explorer
+    from crane.notebook.structure import MassReductionExplorer, StiffnessExplorer
+
+    return [MassReductionExplorer, StiffnessExplorer, DampingExplorer, GirderIdentityExplorer, ForcesExplorer,
+            LiftingExplorer, RK4Explorer, BrakingExplorer, FactorBars, SpeedExplorer, MapExplorer]
+
+
+@pytest.fixture(scope="module")
+def lifting():
+    from crane.notebook.motion import LiftingExplorer
+
+    explorer = LiftingExplorer()
+    explorer.widget  # displayed: the figure is sent
+    return explorer
+
+
+@pytest.mark.parametrize("cls", explorers(), ids=lambda c: c.__name__)
+def test_every_explorer_translates_completely(cls):
+    """Nothing of any explorer's figure is left out of the scene, and each has what a figure needs."""
+    explorer = cls()
+    explorer.widget  # what a notebook displays: it sends the figure as built
+    scene = explorer.view.scene
+    assert scene["skipped"] == [], f"{cls.__name__}: not drawn in the browser: {scene['skipped']}"
+    kinds = {item["k"] for item in scene["items"]}
+    assert {"path", "text"} <= kinds or {"quads", "text"} <= kinds, kinds
+    assert scene["width"] == explorer.fig.bbox.width and scene["height"] == explorer.fig.bbox.height
+    for item in scene["items"]:
+        if "xy" in item:
+            xy = floats(item)
+            finite = xy[np.isfinite(xy).all(axis=1)]
+            # every drawn point lies near the figure (a line may leave its axes, not the page by far)
+            assert finite.size == 0 or (np.abs(finite) < 1e5).all(), item["k"]
+
+
+def test_the_data_lines_are_where_matplotlib_puts_them(lifting):
+    """q1(t) in the scene: its end points and its peak at matplotlib's pixels (to 0.01 px)."""
+    line = lifting.q1_line
+    fig = lifting.fig
+    px = line.get_transform().transform(line.get_xydata())
+    px[:, 1] = fig.bbox.height - px[:, 1]
+    paths = [floats(i) for i in lifting.view.scene["items"] if i["k"] == "path"]
+    match = [p for p in paths if len(p) > 10 and np.allclose(p[0], px[0], atol=0.01)
+             and np.allclose(p[-1], px[-1], atol=0.01)]
+    assert match, "q1(t) is not in the scene"
+    shown = match[0]
+    assert len(shown) < len(px)  # simplified: fewer points than the 3001 samples...
+    # ...but the peak (the smallest canvas y) and the lowest point are kept exactly
+    assert shown[:, 1].min() == pytest.approx(px[:, 1].min(), abs=0.01)
+    assert shown[:, 1].max() == pytest.approx(px[:, 1].max(), abs=0.01)
+    # and every sample lies within half a pixel of the polyline drawn
+    a, b = shown[:-1].astype(float), shown[1:].astype(float)
+    ab = b - a
+    u = np.clip(((px[:, None, :] - a) * ab).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-12), 0.0, 1.0)
+    distance = np.linalg.norm(a + u[..., None] * ab - px[:, None, :], axis=-1).min(axis=1)
+    assert distance.max() < 0.5
+
+
+def test_the_peak_marker_shows_the_solved_peak(lifting):
+    """The marker item sits at (t_peak, q1_max) of the result through the axes' transform."""
+    s = lifting.result.summary
+    ax = lifting.ax_q1
+    x, y = ax.transData.transform((s.t_q1_max_s, s.q1_max_m * 1e3))
+    markers = [floats(i)[0] for i in lifting.view.scene["items"] if i["k"] == "markers" and i["marker"] == "v"]
+    assert any(np.allclose(m, (x, lifting.fig.bbox.height - y), atol=0.01) for m in markers)
+
+
+def test_tick_labels_are_those_of_a_real_draw(lifting):
+    """The scene's tick labels are the texts and places an Agg draw gives (another code path)."""
+    fig = lifting.fig
+    scene = figure_scene(fig)
+    fig.canvas.draw()
+    texts = {(i["lines"][0][0][0] if i["lines"][0] else "", round(i["x"]), round(i["y"]))
+             for i in scene["items"] if i["k"] == "text" and i["lines"] and i["lines"][0]}
+    for ax in (lifting.ax_q1, lifting.ax_S, lifting.ax_q3):
+        for label in [*ax.get_xticklabels(), *ax.get_yticklabels()]:
+            x, y = label.get_transform().transform(label.get_position())
+            is_x = label in ax.get_xticklabels()
+            loc = label.get_position()[0 if is_x else 1]
+            lo, hi = sorted((ax.xaxis if is_x else ax.yaxis).get_view_interval())
+            if not label.get_visible() or not label.get_text() or not lo - 1e-9 * (hi - lo) <= loc <= hi + 1e-9 * (hi - lo):
+                continue  # a tick outside the view, not drawn
+            key = (label.get_text(), round(x), round(fig.bbox.height - y))
+            assert key in texts, f"tick label {key} of a draw is not in the scene"
+
+
+def test_the_cache_changes_nothing(lifting):
+    """A scene from the view's cache equals one built from nothing, after changes that keep and that
+    move the axes; the cache is used (the same item objects) when the axes stay."""
+    view = lifting.view
+    for T in (0.5, 0.55, 2.0, 0.5):
+        lifting.set(T=T)
+        fresh = figure_scene(lifting.fig)
+        assert view.scene["items"] == fresh["items"], f"T = {T}"
+    first = view.show()
+    second = view.show()
+    shared = sum(a is b for a, b in zip(first["items"], second["items"]))
+    assert shared > len(first["items"]) // 2  # the axes' ticks and labels came from the cache
+
+
+def test_a_change_sends_a_new_scene(lifting):
+    """Each slider change sends one scene, with the kernel's time of the change."""
+    before = lifting.view.frame
+    lifting.set(rope_length=1.2)
+    lifting.set(rope_length=1.4)
+    assert lifting.view.frame == before + 2
+    assert 0 < lifting.view.kernel_ms < 5000
+
+
+def test_a_changed_legend_and_a_new_title_reach_the_scene():
+    """Text and legend entries are read from the figure at each scene, not kept from the first."""
+    fig, ax = live_figure(1, 1, figsize=(4, 3))
+    (line,) = ax.plot([0, 1], [0, 1], label="first")
+    ax.legend(loc="lower right")
+    one = figure_scene(fig)
+    line.set_label("second")
+    ax.legend(loc="lower right")
+    ax.set_title("ψ = 1.473")
+    two = figure_scene(fig)
+    legends = [[i for i in s["items"] if i["k"] == "legend"][0]["entries"][0]["lines"] for s in (one, two)]
+    assert legends == [[[["first", 0]]], [[["second", 0]]]]
+    assert any(i["k"] == "text" and i["lines"] == [[["ψ = 1.473", 0]]] for i in two["items"])
+
+
+def test_an_artist_it_cannot_draw_is_listed_not_dropped():
+    fig, ax = live_figure(1, 1, figsize=(4, 3))
+    ax.imshow(np.eye(3))
+    assert figure_scene(fig)["skipped"] == ["AxesImage"]
+
+
+@pytest.mark.parametrize("source, runs", [
+    ("Girder deflection $q_1$ [mm]", [["Girder deflection ", 0], ["q", ITALIC], ["1", SUB], [" [mm]", 0]]),
+    (r"Drum speed $\dot q_3$ [m/s]", [["Drum speed ", 0], ["q", ITALIC], ["\u02d9", ACCENT], ["3", SUB],
+                                      [" [m/s]", 0]]),
+    (r"$\mathdefault{10^{-2}}$", [["10", 0], ["\u22122", SUP]]),
+    (r"$\psi$ [-]", [["\u03c8", ITALIC], [" [-]", 0]]),
+    ("static $q_{1st}$", [["static ", 0], ["q", ITALIC], ["1", SUB], ["st", SUB | ITALIC]]),
+    (r"price \$5", [["price $5", 0]]),
+])
+def test_mathtext_becomes_runs(source, runs):
+    assert text_runs(source) == [runs]
+
+
+def test_multiline_text_keeps_its_lines():
+    assert text_runs("a\n$b$") == [[["a", 0]], [["b", ITALIC]]]
