@@ -50,18 +50,8 @@ def percentile(values, q):
     return values[lo] + (values[hi] - values[lo]) * (k - lo)
 
 
-def open_lab(page, server, notebook):
-    page.goto(f"{server.base}/lab/tree/{notebook}?token={server.token}")
-    page.locator(".jp-NotebookPanel").first.wait_for(timeout=60_000)
-    B.run_all_cells(page)
-    B.wait_kernel_idle(page, timeout_s=180)
-
-
-def wait_canvases(page, timeout_s=90):
-    B.poll(lambda: page.evaluate("() => { const c = [...document.querySelectorAll('.jupyter-matplotlib-canvas-div canvas, .crane-figure canvas')];"
-                                 " return c.length > 0 && c.every(x => x.width > 0); }"),
-           timeout_s, "the figures to be drawn", 0.3)
-    B.wait_figures_quiet(page, quiet_s=1.0, timeout_s=60)
+open_lab = B.open_in_lab
+wait_canvases = B.wait_figures_drawn
 
 
 def measure_slider(page, index, drags, slow=True):
@@ -124,33 +114,26 @@ def table(results):
     return "\n".join(lines)
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--app", choices=("lab", "voila"), default="lab")
-    parser.add_argument("--notebooks", nargs="*", default=["06", "07"], help="number prefixes, e.g. 06 07")
-    parser.add_argument("--drags", type=int, default=6)
-    parser.add_argument("--only", nargs="*", help="slider label prefixes")
-    parser.add_argument("--out", default=str(ROOT / "test-output" / "browser"))
-    args = parser.parse_args(argv)
-    out = Path(args.out)
+def run(app="lab", notebooks=("06", "07"), drags=6, only=None, out=ROOT / "test-output" / "browser"):
+    """Drag every slider of the notebooks ``notebooks`` (number prefixes) in ``app``; returns
+    ``{"app", "results": {notebook: [row, ...]}, "table"}`` and writes ``drag_latency_<app>.json``."""
+    out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    names = [p.name for p in sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
-             if p.name[:2] in args.notebooks]
+    names = [p.name for p in sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")) if p.name[:2] in notebooks]
     results = {}
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         workbook = B.copy_workbook(tmp / "wb")
         with B.launch_chromium(tmp / "profile", viewport=B.LAB_SCREEN) as context:
             B.record_frames(context)
-            if args.app == "lab":
+            if app == "lab":
                 with B.jupyterlab(workbook, tmp / "home", out / "bench_jupyterlab.log") as server:
                     for name in names:
                         print(name, flush=True)
                         page = context.new_page()
                         open_lab(page, server, name)
                         wait_canvases(page)
-                        results[name] = run_page(page, args.drags, args.only)
-                        page.evaluate("() => window.jupyterapp && 0")
+                        results[name] = run_page(page, drags, only)
                         page.close()
             else:
                 for name in names:
@@ -161,10 +144,21 @@ def main(argv=None):
                         page = context.new_page()
                         page.goto(f"{server.base}/")
                         wait_canvases(page, timeout_s=180)
-                        results[name] = run_page(page, args.drags, args.only)
+                        results[name] = run_page(page, drags, only)
                         page.close()
-    (out / f"drag_latency_{args.app}.json").write_text(json.dumps(results, indent=2))
-    print(table(results))
+    (out / f"drag_latency_{app}.json").write_text(json.dumps(results, indent=2))
+    return {"app": app, "results": results, "table": table(results)}
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--app", choices=("lab", "voila"), default="lab")
+    parser.add_argument("--notebooks", nargs="*", default=["06", "07"], help="number prefixes, e.g. 06 07")
+    parser.add_argument("--drags", type=int, default=6)
+    parser.add_argument("--only", nargs="*", help="slider label prefixes")
+    parser.add_argument("--out", default=str(ROOT / "test-output" / "browser"))
+    args = parser.parse_args(argv)
+    print(run(args.app, args.notebooks, args.drags, args.only, args.out)["table"])
     return 0
 
 

@@ -539,15 +539,16 @@ THUMBNAIL_PX = (240, 160)   #: a figure smaller than this (w, h) [px] is a thumb
 BLANK_STD = 6.0             #: grey-level standard deviation below which a picture is blank
 LECTURE_TEXT_PX = 14.0      #: smallest text inside a figure on the lecture page [px]
 
-#: Kernel-side probe appended to a notebook run by nbclient: every open figure,
+#: Kernel-side probe appended to a notebook run by nbclient: every open figure (pyplot's and the live ones),
 #: its size in pixels and its smallest visible text in pixels (at the figure's dpi).
 FIGURE_PROBE = r'''
 import json as _json
 import matplotlib.pyplot as _plt
 from matplotlib.text import Text as _Text
+import gc as _gc
 _probe = []
-for _num in _plt.get_fignums():
-    _fig = _plt.figure(_num)
+_live = [o.fig for o in _gc.get_objects() if type(o).__name__ == "FigureView"]  # the explorers' figures
+for _fig in [_plt.figure(_num) for _num in _plt.get_fignums()] + _live:
     _fig.draw_without_rendering()          # ticks exist only after a draw
     _texts = [t for t in _fig.findobj(_Text)
               if t.get_visible() and t.get_text().strip() and (t.axes is None or t.axes.get_visible())]
@@ -610,6 +611,8 @@ def notebook_figures(path, env=None, timeout_s=180):
         model = state[model_id]
         if model.get("model_module") == "jupyter-matplotlib" and model.get("model_name") == "MPLCanvasModel":
             canvases.add(model_id)
+        elif model.get("model_module") == "anywidget" and "first_scene" in model.get("state", {}):
+            canvases.add(model_id)  # a live figure (crane.notebook.figure_view.FigureView)
         for ref in _widget_refs(model.get("state", {})):
             walk(ref)
 
@@ -626,7 +629,7 @@ def notebook_figures(path, env=None, timeout_s=180):
     return {"count": len(canvases) + images, "figures": json.loads(probe[len("CRANE_FIGURES "):])}
 
 
-#: Every figure on the page (ipympl canvases and images in outputs), what a
+#: Every figure on the page (ipympl canvases, live figures and images in outputs), what a
 #: student sees of it, and the layout around it. Marks each with data-crane-fig=i.
 FIGURES_SCRIPT = r"""
 () => {
@@ -902,3 +905,41 @@ def current_frame_hash(page):
       let h = 2166136261 >>> 0;
       for (let i = 0; i < px.length; i += 3) h = Math.imul(h ^ px[i], 16777619) >>> 0;
       return h; }""")
+
+
+def open_in_lab(page, server, notebook):
+    """Open ``notebook`` in JupyterLab, Run All Cells, and wait for the kernel to be idle."""
+    # a workspace of its own: JupyterLab restores no tab of an earlier page on the same server
+    page.goto(f"{server.base}/lab/workspaces/{secrets.token_hex(4)}/tree/{notebook}?token={server.token}")
+    page.locator(".jp-NotebookPanel:not(.lm-mod-hidden)").first.wait_for(timeout=60_000)
+    run_all_cells(page)
+    wait_kernel_idle(page, timeout_s=180)
+
+
+def wait_figures_drawn(page, timeout_s=90):
+    """Wait until every figure canvas on the page has a size and none has been repainted for a second."""
+    poll(lambda: page.evaluate("() => { const c = [...document.querySelectorAll("
+                               "'.jupyter-matplotlib-canvas-div canvas, .crane-figure canvas')];"
+                               " return c.length > 0 && c.every(x => x.width > 0); }"),
+         timeout_s, "the figures to be drawn", 0.3)
+    wait_figures_quiet(page, quiet_s=1.0, timeout_s=60)
+
+
+#: The painted scene of the marked live figure: its markers and its texts with numbers
+#: (``crane/notebook/figure_view.js`` keeps what it painted on the element).
+PAINTED_SCRIPT = r"""
+() => {
+  const box = document.querySelector('[data-crane-test=figure]');
+  const scene = box && box.__craneScene;
+  if (!scene) return null;
+  const xy = v => { const b = v.buffer || v; return Array.from(new Float32Array(b.slice ? b.slice(v.byteOffset || 0, (v.byteOffset || 0) + v.byteLength) : b)); };
+  const out = {frame: scene.frame, markers: [], texts: []};
+  for (const item of scene.items) {
+    if (item.k === 'markers') out.markers.push({marker: item.marker, xy: xy(item.xy)});
+    if (item.k === 'text') out.texts.push({text: item.lines.map(r => r.map(x => x[0]).join('')).join(' '),
+                                           x: item.x, y: item.y, ha: item.ha, va: item.va, group: item.group || null});
+  }
+  return out;
+}
+"""
+

@@ -169,9 +169,9 @@ def test_lecture_page_shows_every_figure(name, workbook, lecture_browser, expect
         _watch(page)
         try:
             page.goto(f"{server.base}/")
-            B.poll(lambda: page.evaluate("() => !!document.querySelector('.jupyter-matplotlib-canvas-div')"),
+            B.poll(lambda: page.evaluate("() => !!document.querySelector('.jupyter-matplotlib-canvas-div, .crane-figure')"),
                    180, "the first figure on the lecture page", 0.3)
-            B.poll(lambda: page.locator(".jupyter-matplotlib-canvas-div").count() >= want["count"], 120,
+            B.poll(lambda: page.locator(".jupyter-matplotlib-canvas-div, .crane-figure").count() >= want["count"], 120,
                    f"{want['count']} figures on the lecture page", 0.5)
             figures, problems = _check_page(page, want, out_dir, f"lecture_{name[:2]}", lecture=True)
             _record("lecture", name, len(figures))

@@ -94,13 +94,15 @@ def sweep(n=100, repeat=3):
 
 
 def slider(changes=50, seed=0):
-    """Slider change to redrawn figure (Agg) [ms]: median and 95th percentile.
+    """Kernel-side slider change of the lifting explorer [ms]: median and 95th percentile.
 
     A student's drags: each change moves one of the lifting explorer's four
     sliders (T, rope length, load, speed, in turn) by 1 to 4 of its steps,
     up or down at random. The time runs from the value change through the
-    re-solve to the redrawn canvas (a blit where the axes keep their limits,
-    else a full draw). Also returns the median of full redraws alone.
+    re-solve and the artists' update to the scene sent to the browser
+    (:mod:`crane.notebook.figure_view`); the browser's part is measured by
+    :func:`browser`. Also returns the median of a full matplotlib draw of the
+    figure (what an export or the old canvas cost per change).
     """
     import matplotlib
 
@@ -108,6 +110,7 @@ def slider(changes=50, seed=0):
     from crane.notebook.motion import LiftingExplorer  # after the backend is chosen
 
     explorer = LiftingExplorer()
+    explorer.widget  # shown: the first scene is sent
     rng = np.random.default_rng(seed)
     names = list(explorer.sliders)
     explorer.update_times_ms.clear()
@@ -125,6 +128,53 @@ def slider(changes=50, seed=0):
         explorer.fig.canvas.draw()
         full.append(1e3 * (time.perf_counter() - start))
     return float(np.median(times)), float(np.percentile(times, 95)), float(np.median(full))
+
+
+def explorer_sliders(changes=12, seed=0):
+    """Kernel-side update [ms] of every slider of every explorer of notebooks 01-08: a dict
+    "Explorer: slider label" -> (median, p95), over ``changes`` moves of 1 to 4 steps."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    from crane.notebook.factor import MapExplorer, SpeedExplorer
+    from crane.notebook.forces import DampingExplorer, ForcesExplorer, GirderIdentityExplorer
+    from crane.notebook.motion import BrakingExplorer, LiftingExplorer, RK4Explorer
+    from crane.notebook.structure import MassReductionExplorer, StiffnessExplorer
+
+    rng = np.random.default_rng(seed)
+    out = {}
+    for cls in (MassReductionExplorer, StiffnessExplorer, DampingExplorer, GirderIdentityExplorer, ForcesExplorer,
+                LiftingExplorer, RK4Explorer, BrakingExplorer, SpeedExplorer, MapExplorer):
+        explorer = cls()
+        explorer.widget
+        for name, slider in explorer.sliders.items():
+            if not hasattr(slider, "step") or not isinstance(slider.value, float):
+                continue  # dropdowns and toggles
+            explorer.update_times_ms.clear()
+            for _ in range(changes):
+                step = rng.integers(1, 5) * rng.choice([-1, 1]) * slider.step
+                value = slider.value + step
+                slider.value = float(value if slider.min <= value <= slider.max else slider.value - step)
+            times = np.array(explorer.update_times_ms)
+            out[f"{cls.__name__}: {slider.description}"] = (float(np.median(times)), float(np.percentile(times, 95)))
+    return out
+
+
+#: The in-browser benchmark of the repository (benchmarks/browser_latency.py); absent in an installed wheel.
+BROWSER_BENCHMARK = Path(__file__).resolve().parents[2] / "benchmarks" / "browser_latency.py"
+
+
+def browser(app="lab", notebooks=("01", "02", "03", "04", "05", "06", "07", "08"), drags=6):
+    """In-browser latency of every slider (headless Chromium; see benchmarks/browser_latency.py):
+    its result dict, or None without the repository's benchmark or a browser."""
+    if not BROWSER_BENCHMARK.exists():
+        return None
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("browser_latency", BROWSER_BENCHMARK)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.run(app=app, notebooks=notebooks, drags=drags)
 
 
 #: The repository's notebooks (crane/cli/bench.py -> the repository root); absent in an installed wheel.
@@ -157,6 +207,7 @@ def run(skip_notebooks=False):
     data["sweep_10k_s"] = sweep(100)
     data["sweep_50x50_s"] = sweep(50)
     data["slider_median_ms"], data["slider_p95_ms"], data["full_redraw_ms"] = slider()
+    data["explorer_sliders_ms"] = explorer_sliders()
     data["notebooks_s"] = None if skip_notebooks else notebooks()
     return data
 
@@ -166,8 +217,8 @@ TARGETS = [
     ("speedup_vs_rk45", "exact vs RK45 rtol 1e-8 [x]", lambda d: d["speedup_vs_rk45"] >= 20, ">= 20"),
     ("error_exact", "exact error / peak [-]", lambda d: d["error_exact"] < 1e-9, "< 1e-9"),
     ("sweep_10k_s", "10,000-scenario sweep [s]", lambda d: d["sweep_10k_s"] < 1.0, "< 1 s"),
-    ("slider_median_ms", "slider update median [ms]", lambda d: d["slider_median_ms"] < 80, "< 80 ms"),
-    ("slider_p95_ms", "slider update 95th pct [ms]", lambda d: d["slider_p95_ms"] < 150, "< 150 ms"),
+    ("slider_median_ms", "slider update median [ms]", lambda d: d["slider_median_ms"] < 20, "< 20 ms"),
+    ("slider_p95_ms", "slider update 95th pct [ms]", lambda d: d["slider_p95_ms"] < 40, "< 40 ms"),
     ("notebooks_s", "all notebooks [s]", lambda d: d["notebooks_s"] is None or d["notebooks_s"] < 120, "< 120 s"),
 ]
 
@@ -186,9 +237,9 @@ def table(data):
         ("speedup_vs_rk45", "RK45 time / exact time"),
         ("sweep_50x50_s", "50 x 50 sweep [s]"),
         ("sweep_10k_s", "100 x 100 sweep [s]"),
-        ("slider_median_ms", "slider update, median [ms]"),
-        ("slider_p95_ms", "slider update, 95th percentile [ms]"),
-        ("full_redraw_ms", "full redraw of the six-panel figure [ms]"),
+        ("slider_median_ms", "slider change in the kernel (solve, artists, scene), median [ms]"),
+        ("slider_p95_ms", "slider change in the kernel, 95th percentile [ms]"),
+        ("full_redraw_ms", "full matplotlib draw of the six-panel figure (an export) [ms]"),
         ("notebooks_s", "all notebooks [s]"),
     ):
         value = data.get(name)
@@ -196,6 +247,14 @@ def table(data):
         text = "skipped" if value is None else (f"{value:.3g}" if abs(value) < 1e-2 or abs(value) >= 1e4 else f"{value:.3f}")
         met = "" if target[1] is None else ("yes" if target[1] else "**missed**")
         rows.append(f"| {label} | {text} | {target[0]} | {met} |")
+    sliders = data.get("explorer_sliders_ms")
+    if sliders:
+        rows += ["", "| explorer: slider | kernel-side update, median / p95 [ms] |", "| --- | --- |"]
+        rows += [f"| {name} | {m:.1f} / {p:.1f} |" for name, (m, p) in sliders.items()]
+    live = data.get("browser")
+    if live:
+        rows += ["", f"In the browser ({live['app']}), from the hand to the pixels; target: median <= 50 ms, "
+                 "p95 <= 100 ms, >= 10 repaints in a 1 s drag:", "", live["table"]]
     return "\n".join(rows)
 
 
@@ -203,8 +262,13 @@ def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m crane.cli.bench", description=__doc__.split("\n\n")[0])
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--skip-notebooks", action="store_true", help="do not execute the notebooks")
+    parser.add_argument("--browser", choices=("lab", "voila"),
+                        help="also drag every slider in headless Chromium, in JupyterLab or on the lecture page "
+                             "(a clone of the repository with its browser tests set up; takes minutes)")
     args = parser.parse_args(argv)
     data = run(skip_notebooks=args.skip_notebooks)
+    if args.browser:
+        data["browser"] = browser(app=args.browser)
     print(json.dumps(data, indent=2) if args.json else table(data))
     return 0
 

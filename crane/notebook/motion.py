@@ -406,7 +406,8 @@ class BrakingExplorer(MotionExplorer):
             self.ax_q1.text(0.0, 0.04, "held", transform=where, ha="center", color="C3"),
         )
         self.ax_q1.legend(loc="upper right", fontsize="small", ncols=2)
-
+        # where the load ends (the slider H moves the floor), above the deflection panel
+        self.floor_note = self.ax_q1.set_title("", loc="right", fontsize="medium")
 
     def update_case(self, result, data):
         stop = result.summary.drum_stop_s
@@ -427,6 +428,10 @@ class BrakingExplorer(MotionExplorer):
         held_text.set_visible(visible)
         if visible:
             held_text.set_x(0.5 * (stop + t_end))
+        lowest = ground_clearance(result)["lowest_m"]
+        self.floor_note.set_text(f"the load ends {-lowest:.2f} m below the floor" if lowest < 0
+                                 else f"the load ends {lowest:.2f} m above the floor")
+        self.floor_note.set_color("#c00" if lowest < 0 else "0.2")
 
     def title(self):
         which = ("the paper's model" if self.variant.value == "paper"
