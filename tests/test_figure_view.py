@@ -171,3 +171,33 @@ def test_mathtext_becomes_runs(source, runs):
 
 def test_multiline_text_keeps_its_lines():
     assert text_runs("a\n$b$") == [[["a", 0]], [["b", ITALIC]]]
+
+
+def test_values_from_a_drag_are_merged_never_queued(lifting):
+    """In a kernel (a running event loop), values the browser sends while the figure is being updated
+    are merged: three values in quick succession give one update, with the newest value."""
+    import asyncio
+
+    slider = lifting.sliders["T"]
+    before = len(lifting.update_times_ms)
+
+    async def drag():
+        for value in (0.8, 0.9, 1.0):
+            with slider._lock_property(value=value):  # as ipywidgets applies a value from the browser
+                slider.value = value
+        assert len(lifting.update_times_ms) == before  # nothing computed yet: the kernel answers first
+        await asyncio.sleep(0.05)
+
+    asyncio.run(drag())
+    assert len(lifting.update_times_ms) == before + 1
+    assert lifting.result.params.T == 1.0
+
+
+def test_a_failed_update_is_shown_in_the_readout(lifting, monkeypatch):
+    """In a kernel, an error of an update goes to the readout (one line), not to a traceback."""
+    from crane.notebook import widgets
+
+    monkeypatch.setattr(widgets, "_in_ipython", lambda: True)
+    monkeypatch.setattr(lifting, "update", lambda: (_ for _ in ()).throw(ValueError("no such load")))
+    lifting.set(load=300)
+    assert "could not update the figure: ValueError: no such load" in lifting.readout.value

@@ -452,6 +452,7 @@ function render({model, el}) {
   }
 
   model.on('msg:custom', onMessage);
+  box.__cranePaint = draw;  // for the benchmark of the paint alone
   draw();
   model.send({kind: 'resend'});  // the figure as it is now, which may be newer than the first scene
   return () => model.off('msg:custom', onMessage);
