@@ -201,3 +201,25 @@ def test_a_failed_update_is_shown_in_the_readout(lifting, monkeypatch):
     monkeypatch.setattr(lifting, "update", lambda: (_ for _ in ()).throw(ValueError("no such load")))
     lifting.set(load=300)
     assert "could not update the figure: ValueError: no such load" in lifting.readout.value
+
+
+def test_slider_values_sent_by_the_view_drive_the_figure(lifting):
+    """A value the view forwards while the hand moves is applied as ipywidgets applies one from the
+    browser: the slider takes it, the figure follows; a value that is not a slider's is ignored."""
+    import asyncio
+
+    index = list(lifting.sliders).index("rope_length")
+    before = lifting.view.frame
+
+    async def drag():
+        for value in (1.1, 1.2, 1.3):
+            lifting.view._on_view_msg(lifting.view, {"kind": "input", "index": index, "value": value}, [])
+        for junk in ({"kind": "input", "index": 99, "value": 1.0}, {"kind": "input", "index": index, "value": "x"},
+                     {"kind": "input", "index": index, "value": float("nan")}, ["not", "a", "dict"]):
+            lifting.view._on_view_msg(lifting.view, junk, [])
+        await asyncio.sleep(0.05)
+
+    asyncio.run(drag())
+    assert lifting.sliders["rope_length"].value == 1.3
+    assert lifting.result.params.l == pytest.approx(1.3)
+    assert lifting.view.frame == before + 1  # three values, one update

@@ -453,9 +453,33 @@ function render({model, el}) {
 
   model.on('msg:custom', onMessage);
   box.__cranePaint = draw;  // for the benchmark of the paint alone
+  const unforward = forwardInputs(model);
   draw();
   model.send({kind: 'resend'});  // the figure as it is now, which may be newer than the first scene
-  return () => model.off('msg:custom', onMessage);
+  return () => { model.off('msg:custom', onMessage); unforward(); };
+}
+
+// The sliders that drive this figure: their values go to the kernel as the hand moves them.
+// ipywidgets keeps one message of a slider in flight and sends the next when the kernel has
+// answered, so the last value of a drag would wait for the one before; these go at once.
+// One view of a figure forwards (several views of one figure would send each value twice).
+const FORWARDING = new Set();
+
+function forwardInputs(model) {
+  const ids = model.get('inputs') || [], key = ids.join(',');
+  if (!ids.length || FORWARDING.has(key) || !model.widget_manager) return () => {};
+  FORWARDING.add(key);
+  const stops = [];
+  let alive = true;
+  ids.forEach((id, index) => {
+    model.widget_manager.get_model(id).then(slider => {
+      if (!alive || !slider) return;
+      const send = (_m, value) => model.send({kind: 'input', index, value});
+      slider.on('change:value', send);
+      stops.push(() => slider.off('change:value', send));
+    }).catch(() => {});
+  });
+  return () => { alive = false; stops.forEach(stop => stop()); FORWARDING.delete(key); };
 }
 
 export default {render};

@@ -19,7 +19,8 @@ buffers, an item's ``"xy"`` or ``"rgba"`` then holds ``{"$buffer": k}``):
   which has ``n`` items.
 
 Browser to kernel: ``{"kind": "resend"}`` when a view starts or missed a frame;
-the kernel answers with a full scene.
+the kernel answers with a full scene. ``{"kind": "input", "index", "value"}``: a slider
+of ``inputs`` moved (sent at once, as the hand moves it).
 """
 from pathlib import Path
 import time
@@ -69,11 +70,15 @@ class FigureView(anywidget.AnyWidget):
     _css = ".crane-figure { line-height: 0; margin: 2px 0; } .crane-figure canvas { display: block; }"
     #: The figure as first sent, so that a view shows it at once (and a saved widget state holds it).
     first_scene = traitlets.Dict().tag(sync=True)
+    #: Model ids of the sliders that drive the figure: the view sends their values as they move
+    #: (``{"kind": "input", "index", "value"}``), without waiting for ipywidgets' one message in flight.
+    inputs = traitlets.List(traitlets.Unicode()).tag(sync=True)
 
     def __init__(self, fig, send=True, **kwargs):
         super().__init__(**kwargs)
         self.fig = fig
         self.scene, self.frame, self.kernel_ms, self.patched = None, 0, 0.0, 0
+        self.on_input = None  # called with (index, value) of a slider value the view sent
         self._cache = {}  # the artists' and axes' parts of the last scene (figure_scene)
         self.on_msg(self._on_view_msg)
         if send:  # else the owner sends the figure once it has drawn on it
@@ -112,5 +117,9 @@ class FigureView(anywidget.AnyWidget):
                    "height": self.scene["height"], "items": items, "kernel_ms": self.kernel_ms}, buffers)
 
     def _on_view_msg(self, _widget, content, _buffers):
-        if isinstance(content, dict) and content.get("kind") == "resend" and self.scene is not None:
+        if not isinstance(content, dict):
+            return
+        if content.get("kind") == "resend" and self.scene is not None:
             self._send_full()
+        elif content.get("kind") == "input" and self.on_input is not None:
+            self.on_input(content.get("index"), content.get("value"))

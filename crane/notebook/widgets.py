@@ -168,6 +168,10 @@ class LiveFigure:
         self.update_times_ms = []
         self._pending = False
         self.view = FigureView(fig, send=False)
+        # the sliders' values come straight from the view as they move (see _on_input)
+        self._inputs = [s for s in sliders.values() if isinstance(s, (W.FloatSlider, W.IntSlider))]
+        self.view.inputs = [s.model_id for s in self._inputs]
+        self.view.on_input = self._on_input
         for slider in sliders.values():
             slider.observe(self._on_change, names="value")
         for control in controls:  # toggles, dropdowns: re-solve on change too
@@ -210,6 +214,26 @@ class LiveFigure:
             self._refresh_soon(loop)
         else:
             self._refresh()
+
+    def _on_input(self, index, value):
+        """A slider value the figure's view sent as the hand moved it.
+
+        ipywidgets sends a dragged slider's value only when the kernel has
+        answered the last one, so the last value of a drag waits for the one in
+        flight; the view sends every value at once. It is applied as ipywidgets
+        applies a value from the browser (nothing is sent back), and the
+        slider's own message that follows carries the same value or a newer one
+        (one connection keeps the order), so the figure never steps back.
+        """
+        try:
+            slider = self._inputs[int(index)]
+            value = float(value)
+        except (IndexError, TypeError, ValueError):
+            return  # not a value of ours
+        if not np.isfinite(value):
+            return
+        with slider._lock_property(value=value):
+            slider.value = value
 
     def _refresh_soon(self, loop):
         """Update once the kernel has answered this message, with the newest values then.
