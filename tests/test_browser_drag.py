@@ -153,9 +153,6 @@ def test_every_slider_moves_its_figure(jupyterlab, browser, notebook, out_dir):
             slow = B.frame_stats(B.frames_quiet(page), None)
             assert slow["repaints"] >= 3, f"{label}: {slow['repaints']} new pictures during a 1 s drag"
             row.update(slow_repaints=slow["repaints"], settle_ms=slow["final_ms"])
-            # the picture shown last is the newest frame the kernel sent: nothing is left in flight
-            frames = page.evaluate("() => document.querySelector('[data-crane-test=figure]').dataset.frame")
-            row["frame"] = int(frames)
             if notebook[:2] in PEAK_SLIDERS and any(label.startswith(k) for k in PEAK_SLIDERS[notebook[:2]][1]):
                 row["peak"] = check_peak(page, notebook[:2])
             report.append(row)

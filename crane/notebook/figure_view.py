@@ -91,21 +91,18 @@ class FigureView(anywidget.AnyWidget):
         """
         start = time.perf_counter() if since is None else since
         old, scene = self.scene, figure_scene(self.fig, self._cache)
-        self.scene = scene
+        self.scene, self.kernel_ms = scene, 1e3 * (time.perf_counter() - start)
         self.frame += 1
         if not self.first_scene:  # the first one goes as the widget's state
-            self.kernel_ms = 1e3 * (time.perf_counter() - start)
             self.patched = len(scene["items"])
             self.first_scene = {**scene, "frame": self.frame, "kernel_ms": self.kernel_ms}
         elif (old is None or len(old["items"]) != len(scene["items"])
               or (old["width"], old["height"]) != (scene["width"], scene["height"])):
-            self.kernel_ms = 1e3 * (time.perf_counter() - start)
             self._send_full()
         else:
             index = [k for k, (a, b) in enumerate(zip(old["items"], scene["items"])) if a is not b and a != b]
             items, buffers = pack([scene["items"][k] for k in index])
             self.patched = len(index)
-            self.kernel_ms = 1e3 * (time.perf_counter() - start)
             self.send({"kind": "patch", "frame": self.frame, "base": self.frame - 1, "n": len(scene["items"]),
                        "index": index, "items": items, "kernel_ms": self.kernel_ms}, buffers)
         return scene
