@@ -13,6 +13,7 @@ import os
 import sys
 from pathlib import Path
 
+from crane.cli import assess as cli_assess
 from crane.cli import standards as cli_standards
 from crane.figures.exports import open_new, safe_path
 from crane.numerics.solvers import solve
@@ -83,6 +84,7 @@ def build_parser():
     f.add_argument("--force", action="store_true", help="overwrite existing files")
 
     cli_standards.add_parser(sub)
+    cli_assess.add_parser(sub)
     return parser
 
 
@@ -236,4 +238,6 @@ def _run(parser, args):
         return 0
     if args.command == "standards":
         return cli_standards.run(args)
+    if args.command == "assess":
+        return cli_assess.run(args)
     parser.error(f"unknown command {args.command!r}")  # pragma: no cover
