@@ -933,3 +933,104 @@ INPUTS["08"] = [
     Input("0811f359", "to $m_2$ = 250 kg", "Table 1's load"),
     Input("0811f359", "$T = 1.5 \\times", "Table 1's T"),
 ]
+
+
+# -- 10: your own crane ------------------------------------------------------------------------
+@lru_cache(maxsize=None)
+def crane_design(name):
+    from crane.analysis.crane_design import preset_design
+
+    return preset_design(name)
+
+
+@lru_cache(maxsize=None)
+def crane_assessment(name, drive_class=None):
+    """assess() of a preset, optionally with another drive class (the form's change)."""
+    from dataclasses import replace
+
+    from crane.analysis.assessment import assess
+
+    d = crane_design(name)
+    return assess(d if drive_class is None else replace(d, drive_class=drive_class))
+
+
+def crane_phi2(name, drive_class=None):
+    return crane_assessment(name, drive_class)["phi2"][st.EN_13001]["factor"]
+
+
+def crane_model(name, key, drive_class=None):
+    return crane_assessment(name, drive_class)["model"][key]
+
+
+def crane_delta_mm(name):
+    return crane_assessment(name)["deflection_m"] * 1e3
+
+
+def crossing_speed(name="workshop-5t"):
+    """Speed [m/s] at which the model's girder curve meets the EN class's line (bisection on single solves)."""
+    from crane.analysis.assessment import liftoff_factors
+
+    d = crane_design(name)
+    hc = crane_assessment(name)["hoisting_class"]["class"]
+    row = next(r for r in st.load_standards() if r.code == st.EN_13001 and r.cls == hc)
+
+    def gap(v):
+        return liftoff_factors(d.params, v)["psi_girder"] - (row.intercept + row.slope * v)
+
+    lo, hi = 0.02, 0.3
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if gap(mid) < 0 else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def heavy_on_rolled(profile="HEB 400"):
+    """Static stress [MPa] of the heavy crane on two rolled girders; the derivation must refuse it (> 160)."""
+    from crane.analysis.crane_design import derive, static_stress
+    from crane.params.crane_file import parse_crane, preset_data
+    from crane.params.errors import CraneInputError
+
+    data = preset_data("heavy-20t")
+    data["girder"].pop("box")
+    data["girder"]["profile"] = profile
+    spec = parse_crane(data, "heavy on rolled girders")
+    try:
+        derive(spec)
+    except CraneInputError:
+        return static_stress(spec) * 1e-6
+    return 0.0
+
+
+CLAIMS["10"] = [
+    C("nb10-03", "= 32.6 mm under its", lambda: crane_delta_mm("workshop-5t")),
+    C("nb10-03", "$v_h$ = 0.020 m/s", lambda: crane_assessment("workshop-5t")["v_h_m_s"]),
+    C("nb10-03", "0.68 \\times 0.020$ = 1.214", lambda: crane_phi2("workshop-5t"), value="1.214"),
+    C("nb10-03", "model gives 1.040 (girder)", lambda: crane_model("workshop-5t", "psi_girder")),
+    C("nb10-03", "and 1.031 (rope)", lambda: crane_model("workshop-5t", "psi_rope")),
+    C("nb10-05", "(28.8 mm for the light crane", lambda: crane_delta_mm("light-2t")),
+    C("nb10-05", "50.5 mm\nfor the 20 t crane", lambda: crane_delta_mm("heavy-20t"), value="50.5"),
+    C("nb10-05", "is close to 1 (1.040 for", lambda: crane_model("workshop-5t", "psi_girder")),
+    C("nb10-05", "at 0.2 m/s: the model", lambda: crane_assessment("process-10t")["v_h_m_s"]),
+    C("nb10-05", "the model gives 1.379 on", lambda: crane_model("process-10t", "psi_girder")),
+    C("nb10-05", "and 1.262 on the rope, EN", lambda: crane_model("process-10t", "psi_rope")),
+    C("nb10-05", "on the rope, EN 1.336", lambda: crane_phi2("process-10t"), value="1.336"),
+    C("nb10-05", "1.768 s/m for", lambda: fa.undamped_liftoff_slope(crane_assessment("workshop-5t")["deflection_m"])),
+    C("nb10-05", "workshop crane's 32.6 mm", lambda: crane_delta_mm("workshop-5t")),
+    C("nb10-09", "full speed, 0.133 m/s", lambda: crane_assessment("workshop-5t", "HD1")["v_h_m_s"]),
+    C("nb10-09", "= 1.290 (HC4)", lambda: crane_phi2("workshop-5t", "HD1")),
+    C("nb10-09", "the model 1.262 on the girder", lambda: crane_model("workshop-5t", "psi_girder", "HD1")),
+    C("nb10-09", "and 1.200\n   on the rope", lambda: crane_model("workshop-5t", "psi_rope", "HD1"), value="1.200"),
+    C("nb10-09", "workshop crane's 32.6 mm: a", lambda: crane_delta_mm("workshop-5t")),
+    C("nb10-09", "stress limit of 160 MPa", lambda: heavy_on_rolled(), op=">"),
+    C("nb10-09", "HC4's line at 0.154 m/s", crossing_speed),
+]
+INPUTS["10"] = [
+    "0.15 m", "0.68 s/m", "1.20", "0.1", "1.001",
+    Input("nb10-01", "$m_1 = 0.493\\,m_{nk}", "eq. (1)'s factor"),
+    Input("nb10-03", "(HEB 500, 16 m, 5 t", "the workshop preset's data sheet"),
+    Input("nb10-03", "0.68 \\times 0.020$", "the creep speed just claimed, in the formula"),
+    Input("nb10-09", "HC3 starts at $\\delta$ = 0.15 m", "EN 13001-2's class limit (data/standards.csv)"),
+    Input("nb10-09", "over 22 m at the", "the heavy preset's span"),
+    Input("nb10-05", "$\\varphi_{2,min}$ = 1.20 for HC4", "EN 13001-2's coefficient"),
+    Input("nb10-03", "$\\varphi_2 = 1.20 + 0.68", "EN 13001-2's coefficients for HC4"),
+]

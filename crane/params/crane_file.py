@@ -337,10 +337,14 @@ def preset_path(name):
     return Path(PRESETS_DIR) / f"{name}.toml"
 
 
+def preset_data(name):
+    """The parsed TOML of a preset's crane file (a dict, for a form to edit and :func:`parse_crane` to read)."""
+    return tomllib.loads(preset_path(name).read_text(encoding="utf-8"))
+
+
 def load_preset(name):
     """The :class:`CraneSpec` of a preset (not ``table1``: see :data:`TABLE1_PRESET`)."""
-    path = preset_path(name)
-    return read_crane_text(path.read_text(encoding="utf-8"), f"preset {name}")
+    return parse_crane(preset_data(name), f"preset {name}")
 
 
 def schema_text():
