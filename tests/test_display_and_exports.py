@@ -9,7 +9,7 @@ import pytest
 
 from crane.figures.exports import HEADER_DIGITS, export_figure, header_line, header_value, read_header
 from crane.params.parameters import FIELDS
-from crane.numerics.results import SUMMARY_DISPLAY, Summary
+from crane.numerics.results import BEAM_FIELDS, SUMMARY_DISPLAY, Summary
 from crane.numerics.solvers import solve
 from crane.notebook.widgets import ExportBar
 
@@ -29,7 +29,8 @@ def test_summary_html_table_has_every_field_with_engineering_units(table1):
     assert shown["t_liftoff_s"] == "–"     # not a lift-off run
     assert shown["load_height_min_m"] == f"{s.load_height_min_m * 1e3:.1f} mm"
     assert shown["case"] == "braking"
-    assert {r[0] for r in rows} == {v[0].replace("&", "&amp;") for v in SUMMARY_DISPLAY.values()}
+    assert {r[0] for r in rows} == {v[0].replace("&", "&amp;") for k, v in SUMMARY_DISPLAY.items()
+                                    if k not in BEAM_FIELDS}
     assert html.startswith("<table") and html.endswith("</table>")
 
 

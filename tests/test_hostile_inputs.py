@@ -215,7 +215,10 @@ def test_latin_1_is_a_data_file_error(tmp_path):
 def test_every_range_holds_table1_and_the_sliders(table1):
     from crane.params.parameters import SLIDERS
 
-    for name, (low, high) in RANGES.items():
+    from crane.params.parameters import FIELDS
+
+    for name in FIELDS:
+        low, high = RANGES[name]
         assert low <= getattr(table1, name) <= high, name
     for slider in SLIDERS.values():
         low, high = RANGES[slider.field]

@@ -21,6 +21,7 @@ from hypothesis import HealthCheck, event, given, settings, strategies as st
 
 from crane.numerics.solvers import solve
 from crane.params.errors import CraneInputError
+from crane.params import parameters
 from crane.params.parameters import RANGES, CraneParameters
 from crane.physics.model import girder_identity_residual
 
@@ -29,7 +30,7 @@ TABLE1 = CraneParameters.from_table1()
 EXAMPLES = 300
 
 
-FIELDS = [name for name in RANGES if name != "g"]
+FIELDS = [name for name in parameters.FIELDS if name != "g"]
 
 
 def near(name):

@@ -17,7 +17,8 @@ from crane.cli import standards as cli_standards
 from crane.figures.exports import open_new, safe_path
 from crane.numerics.solvers import solve
 from crane.params.errors import CraneInputError, DataFileError
-from crane.params.parameters import FIELDS, CraneParameters
+from crane.params.parameters import BEAM_FIELDS, FIELDS, CraneParameters
+from crane.physics.beam import STEEL_ZETA, TABLE1_SPAN, BeamGirder
 
 #: Paper symbols accepted by ``--set`` and the parameter field each sets.
 SET_NAMES = {
@@ -26,6 +27,10 @@ SET_NAMES = {
     "H": "H", "l": "l", "g": "g",
 }
 CASE_CHOICES = ("lifting", "braking", "liftoff")
+#: Beam inputs accepted by ``--set`` with ``--girder beam`` (SI): :data:`crane.params.parameters.BEAM_FIELDS`.
+BEAM_SET_NAMES = ("EI", "mu", "trolley_mass", "zeta")
+#: The options that only the beam takes.
+BEAM_OPTIONS = ("modes", "trolley", "span", "damping")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -67,12 +72,25 @@ def build_parser():
     s.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="override a parameter in SI after the slider rules: " + ", ".join(["m3", *SET_NAMES]))
     s.add_argument("--t-end", type=_number("--t-end", "s"), metavar="S", help="end of the run [s]")
-    s.add_argument("--dt", type=_number("--dt", "s"), metavar="S", default=1e-3, help="output (and RK4) step [s]")
+    s.add_argument("--dt", type=_number("--dt", "s"), metavar="S", default=None,
+                   help="output (and RK4) step [s]; default 1 ms, on a beam the coarsest step that resolves "
+                        "its fastest mode (at most 1 ms)")
     s.add_argument("--method", choices=("exact", "rk4", "scipy"), default="exact")
     s.add_argument("--variant", choices=("paper", "rope-loaded"), default=None,
                    help="the paper's model (default) or the rope-loaded extension; lift-off is always rope-loaded")
     s.add_argument("--drive", choices=("speed", "force"), default=None,
                    help="lift-off only: drum at hoisting speed (default), or the force law (5)")
+    s.add_argument("--girder", choices=("lumped", "beam"), default="lumped",
+                   help="the paper's one mass on one spring (default), or the girder as a beam of N modes")
+    s.add_argument("--modes", type=int, metavar="N", default=None, help="beam: number of modes N (default 8)")
+    s.add_argument("--trolley", type=float, metavar="A/L", default=None,
+                   help="beam: trolley position a/L in (0, 1) (default 0.5, midspan)")
+    s.add_argument("--span", type=float, metavar="M", default=None,
+                   help=f"beam: span L [m] (default {TABLE1_SPAN:g} m, the span assumed for Table 1; "
+                        "EI follows from c1 = 48EI/L^3 and mu from m1 = 0.493 mu L unless --set)")
+    s.add_argument("--damping", choices=("crane", "steel"), default=None,
+                   help="beam: modal damping ratio of every mode, the crane's b1/(2 sqrt(c1 m1)) (default) "
+                        f"or a steel girder's {STEEL_ZETA:.4f}")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--csv", metavar="FILE", help="write the time series to FILE")
     s.add_argument("--force", action="store_true", help="overwrite an existing --csv file")
@@ -97,9 +115,12 @@ def parameters_from_args(args):
         name = name.strip()
         if not sep:
             raise CraneInputError(f"--set expects NAME=VALUE, got {item!r}")
+        if name in BEAM_SET_NAMES:
+            continue        # the beam's (beam_from_args)
         field = m3_field if name == "m3" else SET_NAMES.get(name)
         if field is None:
-            raise CraneInputError(f"--set: unknown parameter {name!r}; valid: m3, {', '.join(SET_NAMES)}")
+            raise CraneInputError(f"--set: unknown parameter {name!r}; valid: m3, {', '.join(SET_NAMES)}, "
+                                  f"and with --girder beam {', '.join(BEAM_SET_NAMES)}")
         unit = FIELDS[field][1]
         if field in overrides:
             raise CraneInputError(f"--set {name} is given twice; give each parameter once")
@@ -108,6 +129,44 @@ def parameters_from_args(args):
         except ValueError:
             raise CraneInputError(f"--set {name} must be a finite number in SI ({unit}), got {text!r}") from None
     return params.with_values(**overrides) if overrides else params
+
+
+def beam_from_args(args, params):
+    """The beam of ``simulate --girder beam`` (None for the paper's girder): Table 1's beam at the span,
+    then ``--modes``, ``--trolley``, ``--damping`` and the beam's ``--set`` values (SI)."""
+    beam_set = {}
+    for item in args.set:
+        name, _, text = item.partition("=")
+        name = name.strip()
+        if name in BEAM_SET_NAMES:
+            if args.girder != "beam":
+                raise CraneInputError(f"--set {name} applies only to --girder beam")
+            if name in beam_set:
+                raise CraneInputError(f"--set {name} is given twice; give each parameter once")
+            try:
+                beam_set[name] = float(text)
+            except ValueError:
+                raise CraneInputError(f"--set {name} must be a finite number in SI ({BEAM_FIELDS[name][1]}), "
+                                      f"got {text!r}") from None
+    given = [f"--{name}" for name in BEAM_OPTIONS if getattr(args, name) is not None]
+    if args.girder != "beam":
+        if given:
+            raise CraneInputError(f"{given[0]} applies only to --girder beam")
+        return None
+    span = TABLE1_SPAN if args.span is None else args.span
+    options = dict(a_over_L=0.5 if args.trolley is None else args.trolley,
+                   modes=8 if args.modes is None else args.modes,
+                   zeta=STEEL_ZETA if args.damping == "steel" else None)
+    if "zeta" in beam_set:
+        if args.damping is not None:
+            raise CraneInputError("give --damping or --set zeta=..., not both")
+        options["zeta"] = beam_set.pop("zeta")
+    trolley_mass = beam_set.pop("trolley_mass", 0.0)
+    if 0.0 <= trolley_mass < params.m1 and not {"EI", "mu"} & set(beam_set):
+        return BeamGirder.from_params(params, span=span, trolley_mass=trolley_mass, **options)
+    base = dict(span=span, EI=params.c1 * span**3 / 48.0, mu=params.m1 / (0.493 * span), trolley_mass=trolley_mass)
+    base.update(beam_set)
+    return BeamGirder(**base, **options)
 
 
 def summary_json(result):
@@ -121,6 +180,14 @@ def summary_json(result):
     }
     if s.case == "liftoff":
         out["t_liftoff_s"] = getattr(s, "t_liftoff_s", None)
+    if s.girder != "lumped":
+        for name in ("girder", "modes", "trolley_a_over_L", "span_m", "q_mid_static_m", "q_mid_max_m", "psi_mid",
+                     "moment_static_N_m", "moment_max_N_m", "psi_moment", "frequencies_hz"):
+            out[name] = getattr(s, name)
+        g = result.model.girder
+        out["beam"] = {"span": g.span, "EI": g.EI, "mu": g.mu, "trolley_mass": g.trolley_mass,
+                       "a_over_L": float(g.a_over_L), "modes": g.modes,
+                       "zeta": float(g.damping_ratio(result.params)), "dt": float(result.t[1] - result.t[0])}
     out["parameters"] = result.params.as_dict()
     return out
 
@@ -163,6 +230,19 @@ def _print_summary(data):
     if "t_liftoff_s" in s:
         lo = s["t_liftoff_s"]
         lines.append("  load lifts off at               " + (f"{lo:10.4f} s" if lo is not None else "   not within the run"))
+    if "beam" in s:
+        b = s["beam"]
+        lines[0] += f", girder: beam of {b['modes']} modes, trolley at a/L = {b['a_over_L']:g}, span {b['span']:g} m"
+        lines[1] = f"  static deflection under trolley {s['q1_static_m'] * 1e3:10.4f} mm"
+        lines[2] = f"  peak deflection under trolley   {s['q1_max_m'] * 1e3:10.4f} mm at t = {s['t_q1_max_s']:.4f} s"
+        lines += [
+            f"  peak midspan deflection         {s['q_mid_max_m'] * 1e3:10.4f} mm (factor {s['psi_mid']:.4f})",
+            f"  peak moment under the trolley   {s['moment_max_N_m'] / 1e3:10.4f} kN m",
+            f"  moment factor M_max/(P a b/L)   {s['psi_moment']:10.4f}",
+            "  natural frequencies             " + ", ".join(f"{f:.4g}" for f in s["frequencies_hz"][:4]) + " Hz"
+            + (" ..." if len(s["frequencies_hz"]) > 4 else ""),
+            f"  (step {b['dt'] * 1e3:.4g} ms, modal damping ratio {b['zeta']:.4f})",
+        ]
     print("\n".join(lines))
 
 
@@ -176,8 +256,10 @@ def _simulate(args):
     options = {"liftoff": {"drive": args.drive or "speed"}} if args.case == "liftoff" else {}
     variant = "rope-loaded" if args.case == "liftoff" else (args.variant or "paper")
     csv_path = safe_path(args.csv, overwrite=args.force, option="--csv") if args.csv is not None else None
+    girder = beam_from_args(args, params)
+    dt = args.dt if args.dt is not None else (None if girder is not None else 1e-3)
     result = solve(params, args.case, variant=variant, method=args.method,
-                   t_end=args.t_end, dt=args.dt, **options)
+                   t_end=args.t_end, dt=dt, girder=girder, **options)
     data = summary_json(result)
     text = {**data, "load_height_min_m": result.summary.load_height_min_m,
             "holding_force_max_N": result.summary.holding_force_max_N}

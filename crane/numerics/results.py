@@ -69,7 +69,23 @@ SUMMARY_DISPLAY = {
     "t_liftoff_s": ("load lifts off the ground (lift-off)", "s", 1.0, ".4f"),
     "load_height_min_m": ("lowest load height above the ground y2", "mm", MM, ".1f"),
     "holding_force_max_N": ("largest holding force of the stopped brake", "kN", KN, ".4f"),
+    "girder": ("girder model", "", None, ""),
+    "modes": ("modes of the beam N", "", None, ""),
+    "trolley_a_over_L": ("trolley position a/L", "-", 1.0, ".3f"),
+    "span_m": ("span L", "m", 1.0, ".3f"),
+    "q_mid_static_m": ("static midspan deflection", "mm", MM, ".4f"),
+    "q_mid_max_m": ("peak midspan deflection", "mm", MM, ".4f"),
+    "psi_mid": ("midspan dynamic factor", "-", 1.0, ".4f"),
+    "moment_static_N_m": ("static bending moment at the trolley P a b / L", "kN m", KN, ".4f"),
+    "moment_max_N_m": ("peak bending moment at the trolley", "kN m", KN, ".4f"),
+    "psi_moment": ("moment dynamic factor M_max / (P a b / L)", "-", 1.0, ".4f"),
+    "frequencies_hz": ("natural frequencies (free drum)", "Hz", None, ""),
 }
+
+#: The fields a beam adds to the summary (:class:`crane.physics.beam.BeamGirder`); absent for the
+#: paper's girder, whose summary keeps the three-mass fields only.
+BEAM_FIELDS = ("girder", "modes", "trolley_a_over_L", "span_m", "q_mid_static_m", "q_mid_max_m", "psi_mid",
+               "moment_static_N_m", "moment_max_N_m", "psi_moment", "frequencies_hz")
 
 
 @dataclass(frozen=True)
@@ -87,6 +103,13 @@ class Summary:
         (below 0: the run has the load go through the floor; H or l too small)
     holding_force_max_N : largest force the brake must hold once the drum has
         stopped [N] (None if it never stopped); above F_k the brake would slip
+
+    On a beam (:class:`crane.physics.beam.BeamGirder`) q1 is the deflection under the trolley
+    and q1st the N modes' own static deflection there; the summary adds (:data:`BEAM_FIELDS`)
+    ``girder`` ("beam"), ``modes`` N, ``trolley_a_over_L``, ``span_m`` [m],
+    ``q_mid_static_m``, ``q_mid_max_m`` [m] and ``psi_mid`` at midspan, ``moment_static_N_m``
+    (the beam theory's P a b / L [N m]), ``moment_max_N_m`` [N m] and ``psi_moment`` (their
+    ratio) under the trolley, and ``frequencies_hz`` (undamped, drum free) [Hz].
     """
 
     case: str
@@ -102,9 +125,26 @@ class Summary:
     t_liftoff_s: float | None = None
     load_height_min_m: float | None = None
     holding_force_max_N: float | None = None
+    girder: str = "lumped"
+    modes: int | None = None
+    trolley_a_over_L: float | None = None
+    span_m: float | None = None
+    q_mid_static_m: float | None = None
+    q_mid_max_m: float | None = None
+    psi_mid: float | None = None
+    moment_static_N_m: float | None = None
+    moment_max_N_m: float | None = None
+    psi_moment: float | None = None
+    frequencies_hz: list | None = None
+
+    def _shown(self):
+        """The field names of this summary: the three-mass fields, and a beam's where it is one."""
+        names = list(self.__dataclass_fields__)
+        return names if self.girder != "lumped" else [n for n in names if n not in BEAM_FIELDS]
 
     def as_dict(self):
-        return asdict(self)
+        full = asdict(self)
+        return {name: full[name] for name in self._shown()}
 
     # -- display: a table in a notebook, aligned text in a terminal -------------
     def rows(self):
@@ -114,11 +154,13 @@ class Summary:
         field that does not apply to the run (None) shows as "–".
         """
         out = []
-        for name in self.__dataclass_fields__:
+        for name in self._shown():
             quantity, unit, factor, fmt = SUMMARY_DISPLAY.get(name, (name, "", None, ""))
             value = getattr(self, name)
             if value is None:
                 text = "–"
+            elif name == "frequencies_hz":
+                text = ", ".join(f"{f:.4g}" for f in value[:6]) + (" …" if len(value) > 6 else "") + " Hz"
             elif factor is None:
                 text = str(value)
             else:
@@ -184,12 +226,25 @@ class Result:
         return self.model.params
 
     @property
+    def n(self):
+        """Number of the model's coordinates (3 for the paper's girder, N + 2 for a beam of N modes)."""
+        return self.x.shape[0] // 2
+
+    @property
     def q(self):
-        return self.x[:3]
+        """The model's coordinates r [m], shape (n, k): (q1, q2, q3), or (η1..ηN, q2, q3) on a beam."""
+        return self.x[: self.n]
 
     @property
     def qd(self):
-        return self.x[3:]
+        """Their velocities [m/s], shape (n, k)."""
+        return self.x[self.n:]
+
+    @cached_property
+    def lumped(self):
+        """(q1, q2, q3, q̇1, q̇2, q̇3) [m, m/s], shape (6, k): q1 the deflection at the suspension point."""
+        T = self.model.transform
+        return np.concatenate([T @ self.q, T @ self.qd])
 
     @cached_property
     def qdd(self):
@@ -198,7 +253,8 @@ class Result:
 
     @property
     def q1(self):
-        return self.x[0]
+        """Girder deflection at the suspension point [m]."""
+        return self.lumped[0]
 
     @cached_property
     def rope_force(self):
@@ -207,8 +263,8 @@ class Result:
 
     @cached_property
     def girder_force(self):
-        """c1 q1 [N]."""
-        return self.params.c1 * self.x[0]
+        """c1 q1 [N] (:meth:`crane.physics.model.CraneModel.girder_force`)."""
+        return self.model.girder_force(self.q)
 
     @cached_property
     def hoist_force(self):
@@ -220,42 +276,75 @@ class Result:
         """The time series as a pandas DataFrame indexed by ``t_s``."""
         import pandas as pd
 
-        data = dict(zip(COLUMNS, self.x))
+        data = dict(zip(COLUMNS, self.lumped))
         data["rope_force_N"] = self.rope_force
         data["girder_force_N"] = self.girder_force
         data["hoist_force_N"] = self.hoist_force
         data["load_height_m"] = self.model.load_height(self.q)
         data["phase"] = [self._phases[k].name for k in self.phase_index]
+        for name, row in self._girder_outputs().items():
+            data[name] = row[: 2 * self.n] @ self.x
         return pd.DataFrame(data, index=pd.Index(self.t, name="t_s"))
+
+    def _girder_outputs(self):
+        """Rows (on y = (x, 1, t, t²)) of the girder's own outputs, e.g. ``q_mid_m``, ``moment_N_m``."""
+        rows = getattr(self.model.girder, "output_rows", None)
+        return {} if rows is None else rows(self.params, 2 * self.n + 3)
 
     @cached_property
     def summary(self):
         """The :class:`Summary` of the run; peaks refined between samples."""
-        p = self.params
+        p, n, model = self.params, self.n, self.model
         S = self.rope_force
+        q1, q1d = self.lumped[0], self.lumped[3]
         # S is not a state; its slope is c_ue q̇2 + b2 q̈2
-        S_dot = p.c_ue * self.x[4] + p.b2 * self.qdd[1]
-        if self.method == "exact":   # the peaks of the solution itself, between the samples
-            q1_row = np.zeros(9)
-            q1_row[0] = 1.0
-            S_row = np.zeros(9)
-            S_row[1], S_row[4], S_row[6] = p.c_ue, p.b2, p.c_ue * p.f_st
-            t_peak, q1_max = self._exact_peak(self.x[0], self.x[3], q1_row)
-            _, S_max = self._exact_peak(S, S_dot, S_row)
-        else:                        # the cubic Hermite interpolant of the samples
-            t_peak, q1_max = hermite_peak(self.t, self.x[0], self.x[3])
-            _, S_max = hermite_peak(self.t, S, S_dot)
+        S_dot = p.c_ue * self.qd[-2] + p.b2 * self.qdd[-2]
+        q1_row = np.zeros(2 * n + 3)
+        q1_row[:n] = model.transform[0]
+        S_row = np.zeros(2 * n + 3)
+        S_row[n - 2], S_row[2 * n - 2], S_row[2 * n] = p.c_ue, p.b2, p.c_ue * p.f_st
+        t_peak, q1_max = self.peak(q1_row, q1, q1d)
+        _, S_max = self.peak(S_row, S, S_dot)
         stop = self.events.get("drum_stop")
+        q1_static = model.q1_static
+        extra = {}
+        girder = model.girder
+        if girder.name != "lumped":
+            rows = self._girder_outputs()
+            q_mid_max = self.peak(rows["q_mid_m"])[1]
+            M_max = self.peak(rows["moment_N_m"])[1]
+            statics = girder.static_outputs(p, p.m2 * p.g)
+            extra = dict(girder=girder.name, modes=girder.modes, trolley_a_over_L=float(girder.a_over_L),
+                         span_m=float(girder.span), q_mid_static_m=statics["q_mid_m"], q_mid_max_m=q_mid_max,
+                         psi_mid=q_mid_max / statics["q_mid_m"], moment_static_N_m=statics["moment_exact_N_m"],
+                         moment_max_N_m=M_max, psi_moment=M_max / statics["moment_exact_N_m"],
+                         frequencies_hz=[float(f) for f in model.natural_frequencies_hz()])
         return Summary(
-            case=self.model.case, method=self.method, variant=self.model.variant,
-            q1_static_m=p.q1_static, q1_max_m=q1_max, t_q1_max_s=t_peak,
-            psi_girder=q1_max / p.q1_static, rope_force_max_N=S_max,
+            case=model.case, method=self.method, variant=model.variant,
+            q1_static_m=q1_static, q1_max_m=q1_max, t_q1_max_s=t_peak,
+            psi_girder=q1_max / q1_static, rope_force_max_N=S_max,
             psi_rope=S_max / (p.m2 * p.g),
             drum_stop_s=None if stop is None or not math.isfinite(stop) else float(stop),
             t_liftoff_s=None if self.events.get("liftoff") is None else float(self.events["liftoff"]),
-            load_height_min_m=float(np.min(self.model.load_height(self.q))),
+            load_height_min_m=float(np.min(model.load_height(self.q))),
             holding_force_max_N=self._holding_force_max(),
+            **extra,
         )
+
+    def peak(self, row, y=None, ydot=None):
+        """(t, value) of the largest value of an output row·y, y = (x, 1, t, t²), over the run.
+
+        The exact solver's peak is found on the solution itself; the others' by the cubic
+        Hermite interpolant of the samples. ``y`` and ``ydot`` (the samples of the output and
+        its slope) are computed from the row where not given (a row on the coordinates alone).
+        """
+        n = self.n
+        if y is None:
+            y = row[:2 * n] @ self.x + row[2 * n]
+            ydot = row[:n] @ self.qd          # the row's coordinates' rates: a row on r alone
+        if self.method == "exact":   # the peaks of the solution itself, between the samples
+            return self._exact_peak(y, ydot, row)
+        return hermite_peak(self.t, y, ydot)
 
     def _exact_peak(self, y, ydot, row):
         """(t, value) of the largest value of an output on the exact solution.
@@ -312,14 +401,15 @@ class Result:
 
 
 def _accelerations(phases, t, x, index):
-    """q̈ [m/s^2] of states x (6, n) at times t in the phases ``index``: the last rows of A x + b(t)."""
-    out = np.empty((3, len(t)))
+    """q̈ [m/s^2] of states x (2n, k) at times t in the phases ``index``: the last rows of A x + b(t)."""
+    n = x.shape[0] // 2
+    out = np.empty((n, len(t)))
     for k, phase in enumerate(phases):
         sel = index == k
         if sel.any():
             ts = t[sel]
             b = phase.forcing @ np.vstack([np.ones_like(ts), ts, ts * ts])
-            out[:, sel] = (phase.A @ x[:, sel] + b)[3:]
+            out[:, sel] = (phase.A @ x[:, sel] + b)[n:]
     return out
 
 
@@ -346,10 +436,10 @@ def energy_balance(result):
 
     model = result.model
     t, x, index, keep = _with_switch_states(result)
-    q, qd = x[:3], x[3:]
+    q, qd = x[: result.n], x[result.n:]
     qdd = _accelerations(result._phases, t, x, index)
     kinetic, potential = model.energy(q, qd)
-    power_in = model.sign * model.hoist_force(q, qd, qdd) * qd[2]
+    power_in = model.sign * model.hoist_force(q, qd, qdd) * qd[-1]
     loss = model.dissipation_power(qd)
     work = _cumulative(power_in, t, index)[keep]
     dissipated = _cumulative(loss, t, index)[keep]

@@ -209,7 +209,7 @@ def run_model(model, method="exact", t_end=None, dt=1e-3, allow_coarse=False, **
 
 
 def solve(params, case="lifting", *, variant="paper", method="exact", t_end=None, dt=1e-3, allow_coarse=False,
-          **options):
+          girder=None, **options):
     """Simulate one case for one parameter set.
 
     Parameters
@@ -230,6 +230,10 @@ def solve(params, case="lifting", *, variant="paper", method="exact", t_end=None
         or beyond RK4's stability limit (:func:`check_step`).
     allow_coarse : bool
         Solve with such a step anyway (demonstrations only).
+    girder : crane.physics.beam.BeamGirder, optional
+        The girder as a beam of N modes with the trolley at a/L (:mod:`crane.physics.beam`);
+        None: the paper's one mass on one spring. ``dt=None`` takes the coarsest step that
+        resolves the run's fastest oscillation (:func:`resolving_step`), at most 1 ms.
 
     Returns
     -------
@@ -243,7 +247,33 @@ def solve(params, case="lifting", *, variant="paper", method="exact", t_end=None
     1.473
     """
     if case == "liftoff":
-        model = LiftoffModel(params, **options.pop("liftoff", {}))
+        model = LiftoffModel(params, **options.pop("liftoff", {}), girder=girder)
     else:
-        model = CraneModel(params, case, variant)
+        model = CraneModel(params, case, variant, girder)
+    if dt is None:
+        dt = resolving_step(model.phases(), method)
     return run_model(model, method=method, t_end=t_end, dt=dt, allow_coarse=allow_coarse, **options)
+
+
+def resolving_step(phases, method="exact", largest=1e-3):
+    """The coarsest output step [s] up to ``largest`` that :func:`check_step` accepts for these phases.
+
+    1/:data:`SAMPLES_PER_PERIOD` of the fastest oscillation's period (and, for ``"rk4"``, within
+    its stability limit), rounded down to 3 significant digits so that the check holds.
+    """
+    step = largest
+    for _ in range(3):
+        try:
+            check_step(phases, method, step)
+            return step
+        except CraneInputError:
+            lams = np.concatenate([np.linalg.eigvals(phase.A) for phase in phases])
+            omega = float(np.abs(lams.imag).max())
+            limits = [2.0 * math.pi / omega / SAMPLES_PER_PERIOD] if omega > 0 else []
+            if method == "rk4":
+                limits.append(min(ray_limit(lam) for lam in lams))
+            raw = 0.999 * min(limits + [step])
+            digits = 10 ** (math.floor(math.log10(raw)) - 2)
+            step = math.floor(raw / digits) * digits
+    check_step(phases, method, step)
+    return step

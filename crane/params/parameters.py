@@ -58,6 +58,26 @@ RANGES = {
     "H": (0.1, 200.0),        # lifting height
     "l": (0.01, 200.0),       # rope length
     "g": (0.1, 30.0),         # gravity: any planet a crane might stand on
+    # the girder as a beam (crane.physics.beam.BeamGirder): BEAM_FIELDS
+    "span": (1.0, 100.0),     # span L: a laboratory rig .. beyond the longest bridge cranes (about 50 m)
+    "EI": (1e3, 1e12),        # bending stiffness: a steel strip .. a heavy box girder (about 1e11 N m^2)
+    "mu": (0.1, 1e5),         # mass per length: a light profile .. a 100 t/m girder
+    "trolley_mass": (0.0, 1e6),  # the point mass riding at x = a: none .. 1000 t
+    "a_over_L": (0.01, 0.99),  # trolley position: strictly inside the span
+    "modes": (1, 64),         # beam modes N: 64 resolve the moment under the trolley to well below 1 %
+    "zeta": (0.0, 2.0),       # modal damping ratio: none .. overdamped
+}
+
+#: The beam's inputs (:class:`crane.physics.beam.BeamGirder`): what each is, its SI unit and
+#: whether zero is allowed; their ranges are in :data:`RANGES`.
+BEAM_FIELDS = {
+    "span": ("span of the girder L", "m", False),
+    "EI": ("bending stiffness of the girder EI", "N m^2", False),
+    "mu": ("mass per length of the girder", "kg/m", False),
+    "trolley_mass": ("trolley mass riding on the girder", "kg", True),
+    "a_over_L": ("trolley position a/L", "-", False),
+    "modes": ("number of beam modes N", "-", False),
+    "zeta": ("modal damping ratio of the girder", "-", True),
 }
 
 
@@ -82,6 +102,35 @@ def check_field(name, value):
         raise CraneInputError(f"{name} ({meaning}) must be between {low:g} and {high:g} {unit}, "
                               f"got {value:g} {unit}")
     return value
+
+
+def check_beam_field(name, value):
+    """``float(value)`` (``int`` for ``modes``) if a beam input is finite and within :data:`RANGES`.
+
+    Examples
+    --------
+    >>> check_beam_field("a_over_L", 0.3)
+    0.3
+    >>> check_beam_field("a_over_L", 1.0)
+    Traceback (most recent call last):
+    ...
+    crane.params.errors.CraneInputError: a_over_L (trolley position a/L) must be between 0.01 and 0.99 -, got 1 -
+    """
+    meaning, unit, zero_ok = BEAM_FIELDS[name]
+    low, high = RANGES[name]
+    if name == "modes":
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) and not (
+                isinstance(value, (float, np.floating)) and float(value).is_integer()):
+            raise CraneInputError(f"modes ({meaning}) must be a whole number between {low} and {high}, got {value!r}")
+        if not low <= int(value) <= high:
+            raise CraneInputError(f"modes ({meaning}) must be between {low} and {high}, got {int(value)}")
+        return int(value)
+    array = check_array(f"{name} ({meaning})", value, unit, allow_zero=zero_ok)
+    bad = (array < low) | (array > high)
+    if bad.any():
+        raise CraneInputError(f"{name} ({meaning}) must be between {low:g} and {high:g} {unit}, "
+                              f"got {float(array[bad].flat[0]) if array.ndim else float(array):g} {unit}")
+    return float(array) if array.ndim == 0 else array
 
 
 @dataclass(frozen=True)

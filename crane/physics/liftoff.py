@@ -59,23 +59,25 @@ import math
 import numpy as np
 
 from crane.params.errors import CraneInputError
-from crane.physics.model import (DRUM, GROUND, CraneModel, check_choice, damping_matrix, gravity_force,
-                                 mass_matrix, phase, stiffness_matrix)
+from crane.physics.model import (DRUM, GROUND, CraneModel, check_choice, gravity_force, phase,
+                                 state_row, system_matrices)
 from crane.physics.oscillator import Oscillator
 
 DRIVES = ("speed", "force")
 
 
-def liftoff_event(params):
+def liftoff_event(params, transform=None):
     """Event vector e with e·x = m2 g − S [N]: falls through 0 when S reaches m2 g.
 
     Parameters
     ----------
     params : CraneParameters
+    transform : ndarray, shape (..., 3, n), optional
+        The girder's T (:func:`crane.physics.model.system_matrices`); None: the three masses.
 
     Returns
     -------
-    ndarray, shape (..., 6)
+    ndarray, shape (..., 6) (or (..., 2n) with a transform)
         [N/m, N/m, N/m, N s/m, N s/m, N s/m]; arrays of c_ue, b2 give a batch.
 
     Notes
@@ -96,10 +98,10 @@ def liftoff_event(params):
     event = np.zeros(c_ue.shape + (6,))
     event[..., 1] = -c_ue
     event[..., 4] = -b2
-    return event
+    return event if transform is None else state_row(event, transform)
 
 
-def liftoff_phases(p, drive="speed"):
+def liftoff_phases(p, drive="speed", girder=None):
     """The phases of a lift-off, for one parameter set or arrays of them.
 
     Parameters
@@ -107,6 +109,8 @@ def liftoff_phases(p, drive="speed"):
     p : CraneParameters, or any object with its fields as attributes (floats or
         arrays that broadcast: the sweeps' scenarios).
     drive : {"speed", "force"}
+    girder : LumpedGirder or crane.physics.beam.BeamGirder, optional
+        The paper's girder (default) or the beam.
 
     Returns
     -------
@@ -121,37 +125,40 @@ def liftoff_phases(p, drive="speed"):
         of the run, so that ``free start`` continues eq. (5) wherever it begins.
     """
     check_choice("drive", drive, DRIVES)
-    M = mass_matrix(p.m1, p.m2, p.m3_lifting, "lifting", "rope-loaded")
-    B, K = damping_matrix(p.b1, p.b2), stiffness_matrix(p.c1, p.c_ue)
+    M, B, K, T = system_matrices(p, "liftoff", "rope-loaded", girder)
+    Tt = np.swapaxes(T, -1, -2)
     gravity = np.zeros(np.shape(np.asarray(p.m2 * p.g)) + (3, 3))
     gravity[..., :, 0] = gravity_force(p.m2, p.g, "lifting")
-    event = dict(event=liftoff_event(p), event_name="liftoff")
+    event = dict(event=liftoff_event(p, T), event_name="liftoff")
     if drive == "speed":
-        return (phase("ground", M, B, K, gravity, [GROUND, DRUM], next_by_event=1, **event),
-                phase("free", M, B, K, gravity, [DRUM]))
+        gravity = Tt @ gravity
+        return (phase("ground", M, B, K, gravity, [GROUND, DRUM], T, next_by_event=1, **event),
+                phase("free", M, B, K, gravity, [DRUM], T))
     Q = p.m2 * p.g
     drive_law, steady = gravity.copy(), gravity.copy()
     drive_law[..., 2, 0] += Q + p.F_din        # eq. (5): Q + F_din (1 − t²/T²)
     drive_law[..., 2, 2] -= p.F_din / p.T**2
     steady[..., 2, 0] += Q
-    return (phase("ground start", M, B, K, drive_law, [GROUND], until=p.T, next_by_time=1,
+    drive_law, steady = Tt @ drive_law, Tt @ steady
+    return (phase("ground start", M, B, K, drive_law, [GROUND], T, until=p.T, next_by_time=1,
                   next_by_event=2, **event),
-            phase("ground", M, B, K, steady, [GROUND], next_by_event=3, **event),
+            phase("ground", M, B, K, steady, [GROUND], T, next_by_event=3, **event),
             phase("free start", M, B, K, drive_law, until=p.T, next_by_time=3),
             phase("free", M, B, K, steady))
 
 
-def liftoff_initial_state(p, drive="speed"):
-    """x(0) = [0, −f_st, 0, 0, v0, v0] [m, m/s], v0 = v_diz (speed) or 0 (force); shape (..., 6).
+def liftoff_initial_state(p, drive="speed", girder=None):
+    """x(0) = [0, −f_st, 0, 0, v0, v0] [m, m/s], v0 = v_diz (speed) or 0 (force); shape (..., 2n).
 
     Rope just taut (q2 = −f_st, S = b2 q̇2), girder undeflected by the load
-    (q1 = 0), load at rest on the ground (q̇1 + q̇2 − q̇3 = 0).
+    (q1 = 0; on a beam every η = 0), load at rest on the ground (q̇1 + q̇2 − q̇3 = 0).
     """
+    n = 3 if girder is None else girder.modes + 2
     f_st = np.asarray(p.m2 * p.g / p.c_ue, dtype=float)
-    x = np.zeros(np.broadcast_shapes(f_st.shape, np.shape(p.v_diz)) + (6,))
-    x[..., 1] = -f_st
+    x = np.zeros(np.broadcast_shapes(f_st.shape, np.shape(p.v_diz)) + (2 * n,))
+    x[..., n - 2] = -f_st
     if drive == "speed":
-        x[..., 4] = x[..., 5] = p.v_diz
+        x[..., 2 * n - 2] = x[..., 2 * n - 1] = p.v_diz
     return x
 
 
@@ -207,12 +214,12 @@ class LiftoffModel(CraneModel):
     0.03125
     """
 
-    def __init__(self, params, drive="speed"):
+    def __init__(self, params, drive="speed", girder=None):
         check_choice("drive", drive, DRIVES)
         for name, value in (("params", params), ("case", "liftoff"), ("variant", "rope-loaded"),
-                            ("drive", drive)):
+                            ("drive", drive), ("girder", girder)):
             object.__setattr__(self, name, value)   # a frozen CraneModel
-        object.__setattr__(self, "mass_matrix", mass_matrix(*self.masses, "lifting", "rope-loaded"))
+        self._build()
         if drive == "speed" and params.b2 * params.v_diz >= params.m2 * params.g:
             raise CraneInputError(
                 f"drive 'speed': the rope's damping force at the velocity step, b2*v_diz = "
@@ -228,11 +235,11 @@ class LiftoffModel(CraneModel):
     # -- initial state and phases ----------------------------------------------
     def initial_state(self):
         """x(0) (:func:`liftoff_initial_state`)."""
-        return liftoff_initial_state(self.params, self.drive)
+        return liftoff_initial_state(self.params, self.drive, None if self.girder.name == "lumped" else self.girder)
 
     def phases(self):
         """The phases of the motion (:func:`liftoff_phases`)."""
-        return liftoff_phases(self.params, self.drive)
+        return liftoff_phases(self.params, self.drive, self.girder)
 
     # -- quantities from a solution -------------------------------------------
     def hoist_force(self, q, qd, qdd):
@@ -244,7 +251,7 @@ class LiftoffModel(CraneModel):
         on the ground too. Speed drive: q̈3 = 0, F = S is the force the drive
         must supply to hold v_diz. Force drive: F = F_p of eq. (5).
         """
-        return self.params.m3_lifting * qdd[2] + self.rope_force(q, qd)
+        return self.params.m3_lifting * qdd[-1] + self.rope_force(q, qd)
 
     def ground_force(self, q, qd, phase_names):
         """Ground reaction on the load N = m2 g − S [N] on the ground, 0 when free.
@@ -266,7 +273,7 @@ class LiftoffModel(CraneModel):
         q̇1 + q̇2 − q̇3 = 0); H and l of Table 1 do not enter (the ground is
         where the load rests).
         """
-        return q[2] - q[0] - q[1] - self.params.f_st
+        return q[-1] - self.q1(q) - q[-2] - self.params.f_st
 
 
 # -- closed forms ------------------------------------------------------------
