@@ -1034,3 +1034,19 @@ INPUTS["10"] = [
     Input("nb10-05", "$\\varphi_{2,min}$ = 1.20 for HC4", "EN 13001-2's coefficient"),
     Input("nb10-03", "$\\varphi_2 = 1.20 + 0.68", "EN 13001-2's coefficients for HC4"),
 ]
+
+
+def beam_lumped_gap_percent():
+    """Largest |beam/three-mass − 1| of the girder and rope factors over the presets [%]."""
+    from crane.params.crane_file import preset_names
+
+    gaps = []
+    for name in preset_names():
+        a = crane_assessment(name)
+        for key in ("psi_girder", "psi_rope"):
+            gaps.append(abs(a["model_beam"][key] / a["model"][key] - 1.0) * 100)
+    return max(gaps)
+
+
+CLAIMS["10"].append(C("nb10-06", "by less than 0.03 %", beam_lumped_gap_percent, op="<"))
+INPUTS["10"].append(Input("nb10-06", "eq. (1)'s 0.493 is $48/\\pi^4$", "eq. (1)'s factor"))

@@ -300,3 +300,31 @@ def test_cli_file_and_errors(tmp_path):
         out = _cli(*args, "--json")
         assert out.returncode == 2 and out.stdout == ""
         assert len(out.stderr.strip().splitlines()) == 1 and want in out.stderr, out.stderr
+
+
+# -- the beam beside the three masses ---------------------------------------------------------
+def test_the_beam_of_the_crane_file_agrees_with_the_three_masses_and_converges():
+    """With the crane's span, EI, μ and trolley the beam's lift-off factors equal the three-mass model's
+    to 0.1 % (eq. 1's 0.493 = 48/π⁴ matches the first frequency), and 4 and 8 modes agree to 5e-4."""
+    from crane.analysis.assessment import beam_liftoff_factors
+
+    for name in ("workshop-5t", "process-10t"):
+        d = preset_design(name)
+        v = d.params.v_diz
+        lumped = liftoff_factors(d.params, v)
+        four, eight = beam_liftoff_factors(d, v, modes=4), beam_liftoff_factors(d, v, modes=8)
+        for key in ("psi_girder", "psi_rope"):
+            assert eight[key] == pytest.approx(lumped[key], rel=1e-3), (name, key)
+            assert eight[key] == pytest.approx(four[key], rel=5e-4), (name, key)
+        # the beam's first frequency is the three-mass girder's √(c1/m1)/2π coupled to the rope: between the
+        # bare girder's and the load on the rope's, within a factor of two
+        f_girder = math.sqrt(d.params.c1 / d.params.m1) / (2 * math.pi)
+        assert 0.2 * f_girder < eight["frequencies_hz"][0] < 2.0 * f_girder
+
+
+def test_cli_modes_and_beam_in_json():
+    out = _cli("--preset", "light-2t", "--json", "--modes", "4")
+    data = json.loads(out.stdout)
+    assert data["model_beam"]["modes"] == 4 and data["model_beam"]["status"] == "ok"
+    out = _cli("--preset", "light-2t", "--modes", "0")
+    assert out.returncode == 2 and "modes (number of beam modes N) must be between 1 and 64, got 0" in out.stderr

@@ -29,9 +29,13 @@ from crane.analysis.factor import characteristic_deflection, liftoff_jerk_speed
 from crane.numerics.solvers import solve
 from crane.numerics.sweeps import sweep
 from crane.params.parameters import RANGES
+from crane.physics.beam import BeamGirder
 
 #: The smallest speed the model is run at [m/s] (its range of v_diz).
 MIN_SPEED = RANGES["v_diz"][0]
+#: Modes of the beam girder beside the three-mass model (the deflection under the trolley of 4 and 8
+#: modes agree within 5e-4 for the presets; the bending moment needs more, see notebook 09).
+BEAM_MODES = 8
 #: The DIN 15018-1 class set beside EN 13001-2's HCn: Hn (an assumption: the EN classes took over DIN's).
 DIN_CLASS = {"HC1": "H1", "HC2": "H2", "HC3": "H3", "HC4": "H4"}
 
@@ -70,6 +74,48 @@ def liftoff_factors(params, speed):
             "t_liftoff_s": s.t_liftoff_s if s.t_liftoff_s is not None else math.nan, "status": "ok"}
 
 
+def beam_step(beam, modes):
+    """Output step [s] of a beam run: a tenth of the period of its highest mode, at most 1 ms.
+
+    .. math:: \\omega_N = \\left(\\frac{N\\pi}{L}\\right)^2 \\sqrt{EI/\\mu}
+
+    (the bare beam's N-th frequency; the trolley only lowers it).
+    """
+    omega = (modes * math.pi / beam["span"]) ** 2 * math.sqrt(beam["EI"] / beam["mu"])
+    return min(1e-3, 2.0 * math.pi / omega / 10.0)
+
+
+def beam_liftoff_factors(design, speed, modes=BEAM_MODES):
+    """The lift-off of :func:`liftoff_factors` with the girder as a beam of ``modes`` modes, trolley at midspan.
+
+    The beam is :class:`crane.physics.beam.BeamGirder` with the crane's span, EI, μ and trolley
+    (:func:`crane.analysis.crane_design.beam_inputs`) and the crane's own damping ratio
+    ζ = b1/(2√(c1 m1)).
+
+    Returns
+    -------
+    dict
+        ``modes``, ``a_over_L``, ``speed_m_s``, ``psi_girder`` (the deflection under the trolley),
+        ``psi_rope``, ``frequencies_hz`` (the lowest three nonzero), ``status``. The bending moment's
+        factor is left out: its modal sum converges as n⁻² and is not converged at a few modes (notebook 09).
+    """
+    p = design.params
+    v = max(float(speed), MIN_SPEED)
+    out = dict(modes=int(modes), a_over_L=0.5, speed_m_s=v, psi_girder=math.nan, psi_rope=math.nan,
+               frequencies_hz=[])
+    if v >= liftoff_jerk_speed(p):
+        return {**out, "status": "jerk"}
+    q = p.with_values(v_diz=v)
+    girder = BeamGirder(**design.beam, modes=modes)
+    r = solve(q, "liftoff", liftoff={"drive": "speed"}, girder=girder, t_end=liftoff_window(q, v),
+              dt=beam_step(design.beam, modes))
+    if np.min(r.rope_force) < 0.0:
+        return {**out, "status": "slack"}
+    s = r.summary
+    return {**out, "psi_girder": s.psi_girder, "psi_rope": s.psi_rope, "frequencies_hz": [f for f in s.frequencies_hz if f > 1e-6][:3],
+            "status": "ok"}
+
+
 def code_factors(design, rows=None):
     """φ2 of EN 13001-2 for the crane's class and drive class, and the other codes' factors.
 
@@ -94,7 +140,7 @@ def code_factors(design, rows=None):
     return out
 
 
-def assess(design, rows=None):
+def assess(design, rows=None, modes=BEAM_MODES):
     """Everything ``python -m crane assess`` prints for one crane (SI; JSON-ready but for NaN).
 
     Returns
@@ -105,8 +151,9 @@ def assess(design, rows=None):
         trolley), ``span_m``, ``span_over_deflection``, ``deflection_limits``, ``stress_static_Pa``,
         ``stress_limit_Pa``, ``hoisting_class`` (class, rule, source), ``drive_class``,
         ``speed_m_s``, ``creep_speed_m_s``, ``v_h_m_s``, ``phi2`` (:func:`code_factors`), ``model``
-        (:func:`liftoff_factors` at v_h: ``psi_girder``, ``psi_rope``, the speed used), ``girder_model``
-        and ``beam`` (:func:`crane.analysis.crane_design.beam_inputs`).
+        (:func:`liftoff_factors` at v_h: ``psi_girder``, ``psi_rope``, the speed used), ``model_beam``
+        (:func:`beam_liftoff_factors` at v_h with ``modes`` modes), ``girder_model`` and ``beam``
+        (:func:`crane.analysis.crane_design.beam_inputs`).
     """
     rows = st.load_standards() if rows is None else rows
     p = design.params
@@ -137,7 +184,9 @@ def assess(design, rows=None):
         "v_h_m_s": v_h,
         "phi2": code_factors(design, rows),
         "model": model,
-        "girder_model": "three-mass (eqs. 1 and 2)",
+        "model_beam": beam_liftoff_factors(design, v_h, modes),
+        "girder_model": f"three-mass (eqs. 1 and 2) in 'model'; a beam of {modes} modes, trolley at midspan, "
+                        "in 'model_beam'",
         "beam": design.beam,
     }
 

@@ -18,6 +18,7 @@ from crane.analysis.assessment import assess
 from crane.analysis.crane_design import derive, preset_design
 from crane.params.crane_file import load_preset, preset_names, read_crane_file, schema_text, TABLE1_PRESET
 from crane.params.errors import CraneInputError
+from crane.params.parameters import check_beam_field
 
 
 def add_parser(subparsers):
@@ -32,6 +33,8 @@ def add_parser(subparsers):
     parser.add_argument("--preset", metavar="NAME", help="a preset crane (see --list)")
     parser.add_argument("--list", action="store_true", help="list the presets, one a line")
     parser.add_argument("--schema", action="store_true", help="print the crane file's keys, units and ranges")
+    parser.add_argument("--modes", type=int, default=8, metavar="N",
+                        help="modes of the beam girder computed beside the three-mass model (default 8)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     return parser
 
@@ -94,6 +97,11 @@ def report_text(a):
                      f"load off at {m['t_liftoff_s']:.3f} s")
     else:
         lines.append(f"  model        lift-off at {m['speed_m_s']:.3f} m/s: outside the model ({m['status']})")
+    b = a["model_beam"]
+    if b["status"] == "ok":
+        lines.append(f"  beam         {b['modes']} modes, trolley at midspan: girder ψ = {b['psi_girder']:.3f} "
+                     f"(under the trolley), rope ψ = {b['psi_rope']:.3f}; lowest frequencies "
+                     + ", ".join(f"{f:.2f}" for f in b["frequencies_hz"]) + " Hz")
     if "note" in m:
         lines.append(f"  note: {m['note']}")
     lines.append(f"Girder model: {a['girder_model']}")
@@ -118,7 +126,8 @@ def run(args):
         design = preset_design(args.preset)
     else:
         design = derive(read_crane_file(args.file))
-    result = _clean(assess(design))
+    check_beam_field("modes", args.modes)
+    result = _clean(assess(design, modes=args.modes))
     if args.json:
         print(json.dumps(result, indent=2, allow_nan=False, ensure_ascii=False))
     else:

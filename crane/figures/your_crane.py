@@ -27,8 +27,8 @@ class AssessmentAxes:
 
     def __init__(self, fig):
         self.fig = fig
-        grid = fig.add_gridspec(1, 2, width_ratios=(1.0, 1.15), wspace=0.28, left=0.075, right=0.985,
-                                bottom=0.13, top=0.86)
+        grid = fig.add_gridspec(1, 2, width_ratios=(1.0, 1.15), wspace=0.28, left=0.075, right=0.97,
+                                bottom=0.12, top=0.78)
         self.ax_run = ax = fig.add_subplot(grid[0, 0])
         (self.girder_line,) = ax.plot([], [], color=GIRDER, lw=2.2, label=r"girder $q_1/q_{1st}$")
         (self.rope_line,) = ax.plot([], [], color=ROPE, lw=2.2, label=r"rope $S/(m_2 g)$")
@@ -45,14 +45,17 @@ class AssessmentAxes:
         (self.en_line,) = bx.plot([], [], color=CODE, lw=2.0, label=r"EN 13001-2 $\varphi_2$")
         (self.model_points,) = bx.plot([], [], "o", ms=9, color="k", mfc="white", mew=1.8, zorder=5)
         (self.code_points,) = bx.plot([], [], "s", ms=8, color=CODE, zorder=5)
+        (self.beam_points,) = bx.plot([], [], "D", ms=5, color="k", zorder=6, label="beam, 8 modes")
         self.speed_line = bx.axvline(np.nan, color="k", lw=1.0, ls="--")
-        self.code_labels = [bx.text(np.nan, np.nan, "", fontsize=8.5, color=CODE, va="center") for _ in range(3)]
+        (self.other_points,) = bx.plot([], [], "s", ms=7, mfc="white", mec="0.3", mew=1.5, zorder=5,
+                                       label="other codes at the rated v")
+        self.code_labels = [bx.text(np.nan, np.nan, "", fontsize=8.5, color="0.25", va="center", ha="right")
+                            for _ in range(3)]
         bx.set_xlabel("Speed of the drum at lift-off $v_h$ [m/s]")
         bx.set_ylabel(r"Dynamic factor $\psi$, $\varphi_2$ [-]")
         bx.grid(True, lw=0.5, alpha=0.5)
-        bx.legend(loc="upper left", fontsize=9, framealpha=0.9)
-        self.speed_title = bx.set_title("", loc="left", fontsize=10)
-        self.title = fig.suptitle("", x=0.075, ha="left", fontsize=12)
+        self._legend()
+        self.title = fig.suptitle("", x=0.075, y=0.985, ha="left", fontsize=11.5)
 
     def update(self, design, assessment, run, curves):
         """Show one crane: ``assessment`` of :func:`crane.analysis.assessment.assess`, ``run`` the lift-off
@@ -81,9 +84,15 @@ class AssessmentAxes:
         self.model_girder.set_data(v, curves["model_psi_girder"].to_numpy())
         self.model_rope.set_data(v, curves["model_psi_rope"].to_numpy())
         self.en_line.set_data(v, curves[f"{st.EN_13001} {hc}"].to_numpy())
-        self.en_line.set_label(rf"EN 13001-2 {hc}, {design.drive_class}: $\varphi_2$")
-        self.ax_speed.legend(loc="upper left", fontsize=9, framealpha=0.9)
+        self.en_line.set_label(rf"EN 13001-2 {hc}, {design.drive_class}")
+        self._legend()
         self.model_points.set_data([m["speed_m_s"]] * 2, [m["psi_girder"], m["psi_rope"]])
+        b = a.get("model_beam", {})
+        if b.get("status") == "ok":
+            self.beam_points.set_data([b["speed_m_s"]] * 2, [b["psi_girder"], b["psi_rope"]])
+            self.beam_points.set_label(f"beam, {b['modes']} modes")
+        else:
+            self.beam_points.set_data([], [])
         codes = a["phi2"]
         self.code_points.set_data([codes[st.EN_13001]["speed_m_s"]], [codes[st.EN_13001]["factor"]])
         self.speed_line.set_xdata([a["v_h_m_s"]] * 2)
@@ -94,18 +103,25 @@ class AssessmentAxes:
         top = max(float(finite.max()) if finite.size else 1.5, *others)
         self.ax_speed.set_xlim(0.0, float(v[-1]))
         self.ax_speed.set_ylim(1.0, top + 0.08)
-        groups = {}   # codes with the same factor share one label
+        groups = {}   # codes with the same factor share one label, left of their marker at the rated speed
+        short = {st.FEM_1001: "FEM", st.CMAA_70: "CMAA", st.DIN_15018: "DIN"}
         for code in (st.FEM_1001, st.CMAA_70, st.DIN_15018):
             f = codes[code]
-            groups.setdefault(round(f["factor"], 3), []).append(f"{code} {f['class']}")
+            name = short[code] + (f" {f['class']}" if code == st.DIN_15018 else "")
+            groups.setdefault(round(f["factor"], 3), []).append(name)
+        rated = float(design.params.v_diz)
+        self.other_points.set_data([rated] * len(others), others)
         labels = list(groups.items()) + [(np.nan, [])] * (len(self.code_labels) - len(groups))
         for text, (value, names) in zip(self.code_labels, labels):
-            text.set_position((0.985 * float(v[-1]), value))
-            text.set_text(f"{', '.join(names)}: {value:.3f} (at v) ▸" if names else "")
-            text.set_horizontalalignment("right")
-        self.speed_title.set_text(f"{hc} (δ = {a['deflection_m'] * 1e3:.1f} mm), {design.drive_class}: "
-                                  f"v_h = {a['v_h_m_s']:.3f} m/s, φ2 = {codes[st.EN_13001]['factor']:.3f}")
-        self.title.set_text(design.name)
+            text.set_position((rated - 0.02 * float(v[-1]), value))
+            text.set_text(f"{', '.join(names)} {value:.3f}" if names else "")
+        self.title.set_text(f"{design.name}:  {hc} (δ = {a['deflection_m'] * 1e3:.1f} mm), {design.drive_class}, "
+                            f"v_h = {a['v_h_m_s']:.3f} m/s, φ2 = {codes[st.EN_13001]['factor']:.3f}")
+
+    def _legend(self):
+        """The right panel's legend, above it in two columns (the curves and labels stay free)."""
+        self.ax_speed.legend(loc="lower left", bbox_to_anchor=(0.0, 1.01), ncol=2, fontsize=8.5, frameon=False,
+                             borderaxespad=0.0, handlelength=1.6, columnspacing=1.0)
 
 
 def summary_page(design, assessment, curves):
@@ -138,6 +154,10 @@ def summary_page(design, assessment, curves):
     if m["status"] == "ok":
         lines.append(f"  model (lift-off, speed drive, rope-loaded) at {m['speed_m_s']:.3f} m/s: girder ψ = "
                      f"{m['psi_girder']:.3f}, rope ψ = {m['psi_rope']:.3f}")
+        b = a.get("model_beam", {})
+        if b.get("status") == "ok":
+            lines.append(f"  the girder as a beam of {b['modes']} modes: girder ψ = {b['psi_girder']:.3f}, "
+                         f"rope ψ = {b['psi_rope']:.3f}")
     else:
         lines.append(f"  model at {m['speed_m_s']:.3f} m/s: outside the model ({m['status']})")
     lines.append("")

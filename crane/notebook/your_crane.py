@@ -208,6 +208,10 @@ class CraneExplorer(LiveFigure):
         m = a["model"]
         model = (f"girder ψ = <b>{m['psi_girder']:.3f}</b>, rope ψ<sub>rope</sub> = <b>{m['psi_rope']:.3f}</b> "
                  f"at {m['speed_m_s']:.3f} m/s" if m["status"] == "ok" else f"outside the model ({m['status']})")
+        b = a["model_beam"]
+        if b["status"] == "ok":
+            model += (f"; the girder as a beam of {b['modes']} modes: ψ = {b['psi_girder']:.3f}, "
+                      f"ψ<sub>rope</sub> = {b['psi_rope']:.3f}")
         if a["span_over_deflection"] is not None:
             limits = ", ".join(f"{x['limit'].split(' ')[0]} {'✔' if x['met'] else '✘'}" for x in a["deflection_limits"])
             girder = (f"girder under load and trolley {a['deflection_girder_m'] * 1e3:.1f} mm, "
