@@ -76,8 +76,8 @@ class Design:
         EN 13001-2 hoist drive class.
     creep_speed : float or None
         [m/s].
-    span : float or None
-        L [m] (None: Table 1, whose span the paper does not give).
+    span : float
+        L [m] (Table 1: the workbook's assumed 5 m, the paper gives none).
     rated_load, trolley_mass : float
         [kg].
     deflection_girder : float
@@ -97,7 +97,7 @@ class Design:
     rows: tuple
     drive_class: str
     creep_speed: float | None
-    span: float | None
+    span: float
     rated_load: float
     trolley_mass: float
     deflection_girder: float
@@ -294,8 +294,9 @@ def derive(spec):
 def table1_design():
     """Table 1 of the paper as a :class:`Design`: its printed parameters, hoist drive class HD1.
 
-    The paper gives no span, section or rope data sheet; the beam's inputs are the workbook's
-    documented reading (:func:`beam_inputs`), the drive class HD1 (no creep speed given).
+    The paper gives no span, section or rope data sheet: the span is the workbook's assumed 5 m
+    (:data:`crane.analysis.structure.SPAN_ASSUMED`, for L/δ), the beam's inputs its documented
+    reading (:func:`beam_inputs`), the drive class HD1 (no creep speed given); no stress check.
     """
     p = CraneParameters.from_table1()
     rows = tuple(Row(name, getattr(p, name), unit, "Table 1 as printed (SI)", "the paper, Table 1")
@@ -303,8 +304,9 @@ def table1_design():
                                     ("m3_lifting", "kg"), ("m3_braking", "kg"), ("F_din", "N"), ("F_k", "N"),
                                     ("l", "m"), ("H", "m")))
     design = Design(name="Table 1 of the paper (250 kg laboratory hoist)",
-                    description="the paper's crane: model parameters as printed, no data sheet",
-                    params=p, rows=rows, drive_class="HD1", creep_speed=None, span=None, rated_load=p.m2,
+                    description="the paper's crane: model parameters as printed, no data sheet; span assumed "
+                                f"{SPAN_ASSUMED:g} m (notebook 02)",
+                    params=p, rows=rows, drive_class="HD1", creep_speed=None, span=SPAN_ASSUMED, rated_load=p.m2,
                     trolley_mass=0.0, deflection_girder=p.m2 * p.g / p.c1, stress_static=None, stress_limit=None,
                     beam={})
     return Design(**{**design.__dict__, "beam": beam_inputs(design)})

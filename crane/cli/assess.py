@@ -84,8 +84,9 @@ def report_text(a):
                            for d in a["deflection_limits"])
         lines.append(f"Girder under load and trolley: {a['deflection_girder_m'] * 1e3:.1f} mm, "
                      f"L/δ = {a['span_over_deflection']:.0f} ({limits})")
-        lines.append(f"Static bending stress at midspan {a['stress_static_Pa'] / 1e6:.0f} MPa "
-                     f"(limit {a['stress_limit_Pa'] / 1e6:g} MPa)")
+        if a["stress_static_Pa"] is not None:
+            lines.append(f"Static bending stress at midspan {a['stress_static_Pa'] / 1e6:.0f} MPa "
+                         f"(limit {a['stress_limit_Pa'] / 1e6:g} MPa)")
     lines.append("")
     lines.append(f"Drive class {a['drive_class']}: v_h = {a['v_h_m_s']:.3f} m/s")
     for code, f in a["phi2"].items():

@@ -146,7 +146,9 @@ def summary_page(design, assessment, curves):
         met = ", ".join(f"{d['limit'].split(' ')[0]} {'met' if d['met'] else 'not met'}" for d in a["deflection_limits"])
         lines.append(f"Girder under load and trolley {a['deflection_girder_m'] * 1e3:.1f} mm: L/δ = "
                      f"{a['span_over_deflection']:.0f} ({met})")
-        lines.append(f"Static bending stress {a['stress_static_Pa'] / 1e6:.0f} MPa (limit {a['stress_limit_Pa'] / 1e6:g} MPa)")
+        if a["stress_static_Pa"] is not None:
+            lines.append(f"Static bending stress {a['stress_static_Pa'] / 1e6:.0f} MPa "
+                         f"(limit {a['stress_limit_Pa'] / 1e6:g} MPa)")
     lines.append("")
     lines.append(f"Hoisting factors, drive class {design.drive_class}, v_h = {a['v_h_m_s']:.3f} m/s")
     for code, f in codes.items():

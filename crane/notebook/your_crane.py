@@ -37,7 +37,7 @@ FORM = (
     (("rope", "falls"), "falls", "falls"),
     (("rope", "length_m"), "rope length l [m]", "float"),
     (("hoist", "speed_m_s"), "speed v [m/s]", "float"),
-    (("hoist", "creep_speed_m_s"), "creep speed [m/s] (0: none)", "float"),
+    (("hoist", "creep_speed_m_s"), "creep speed [m/s]", "float"),
     (("hoist", "drive_class"), "drive class", "drive"),
 )
 BOX = "welded box (as in the preset)"
@@ -197,13 +197,13 @@ class CraneExplorer(LiveFigure):
     def _tables(self):
         """The readout: parameters with formulas, then class, codes and model."""
         d, a = self.design, self.assessment
-        rows = "".join(f"<tr><td><b>{html.escape(r.symbol)}</b></td><td style='text-align:right'>"
+        rows = "".join(f"<tr><td><b>{html.escape(r.symbol)}</b></td><td style='text-align:right; white-space:nowrap'>"
                        f"{'' if r.value != r.value else f'{r.value:.5g} {html.escape(r.unit)}'}</td>"
                        f"<td>{html.escape(r.formula)}</td><td><i>{html.escape(r.source)}</i></td></tr>"
                        for r in d.rows)
         params = (f"<table style='font-size:95%'><tr><th>symbol</th><th>value</th><th>formula</th>"
                   f"<th>source</th></tr>{rows}</table>")
-        codes = "".join(f"<tr><td>{html.escape(c)}</td><td>{f['class']}</td><td><b>{f['factor']:.3f}</b></td>"
+        codes = "".join(f"<tr><td style='white-space:nowrap; padding-right:1em'>{html.escape(c)}</td><td>{f['class']}</td><td><b>{f['factor']:.3f}</b></td>"
                         f"<td>at {f['speed_m_s']:.3f} m/s</td></tr>" for c, f in a["phi2"].items())
         m = a["model"]
         model = (f"girder ψ = <b>{m['psi_girder']:.3f}</b>, rope ψ<sub>rope</sub> = <b>{m['psi_rope']:.3f}</b> "
@@ -212,20 +212,19 @@ class CraneExplorer(LiveFigure):
         if b["status"] == "ok":
             model += (f"; the girder as a beam of {b['modes']} modes: ψ = {b['psi_girder']:.3f}, "
                       f"ψ<sub>rope</sub> = {b['psi_rope']:.3f}")
-        if a["span_over_deflection"] is not None:
-            limits = ", ".join(f"{x['limit'].split(' ')[0]} {'✔' if x['met'] else '✘'}" for x in a["deflection_limits"])
-            girder = (f"girder under load and trolley {a['deflection_girder_m'] * 1e3:.1f} mm, "
-                      f"L/δ = <b>{a['span_over_deflection']:.0f}</b> ({limits}); static stress "
-                      f"{a['stress_static_Pa'] / 1e6:.0f} MPa (limit {a['stress_limit_Pa'] / 1e6:g} MPa)<br>")
-        else:
-            girder = "Table 1: no span or section given<br>"
+        limits = ", ".join(f"{x['limit'].split(' ')[0]} {'✔' if x['met'] else '✘'}" for x in a["deflection_limits"])
+        stress = ("" if a["stress_static_Pa"] is None else f"; static stress {a['stress_static_Pa'] / 1e6:.0f} MPa "
+                  f"(limit {a['stress_limit_Pa'] / 1e6:g} MPa)")
+        girder = (f"girder under load and trolley {a['deflection_girder_m'] * 1e3:.1f} mm, "
+                  f"L/δ = <b>{a['span_over_deflection']:.0f}</b> ({limits}){stress}<br>")
         head = (f"<div style='font-size:110%'>{html.escape(d.description)}<br>{girder}"
                 f"δ = m<sub>2</sub>g(1/c<sub>1</sub> + 1/c<sub>ue</sub>) = <b>{a['deflection_m'] * 1e3:.1f} mm</b> → "
                 f"EN 13001-2 <b>{a['hoisting_class']['class']}</b>; drive class {d.drive_class}: "
                 f"v<sub>h</sub> = {a['v_h_m_s']:.3f} m/s<br>model (lift-off, speed drive): {model}</div>")
-        return (f"{head}<div style='display:flex; gap:2em; align-items:flex-start'><div>{params}</div>"
-                f"<div><table style='font-size:105%'><tr><th>code</th><th>class</th><th>factor</th><th></th></tr>"
-                f"{codes}</table><small>secondary transcriptions of the codes</small></div></div>")
+        return (f"{head}<table style='font-size:105%; margin:0.4em 0'><tr><th style='text-align:left'>code</th>"
+                f"<th>class</th><th>factor</th><th></th></tr>{codes}</table>"
+                f"<small>the codes: secondary transcriptions, not checked against the standard texts</small>"
+                f"<div style='margin-top:0.5em'>{params}</div>")
 
     # -- events ------------------------------------------------------------------
     def _on_preset(self, change):
