@@ -328,3 +328,13 @@ def test_cli_modes_and_beam_in_json():
     assert data["model_beam"]["modes"] == 4 and data["model_beam"]["status"] == "ok"
     out = _cli("--preset", "light-2t", "--modes", "0")
     assert out.returncode == 2 and "modes (number of beam modes N) must be between 1 and 64, got 0" in out.stderr
+
+
+def test_notebook_08s_cases_take_a_preset_crane():
+    """The four cases of notebook 08 (FactorBars) on the workshop crane: finite, and the lift-off's factors
+    those of the assessment at the rated speed."""
+    d = preset_design("workshop-5t")
+    cases = case_factors(d.params)
+    assert np.isfinite(cases[["psi_girder", "psi_rope"]].to_numpy()).all()
+    at_speed = liftoff_factors(d.params, d.params.v_diz)
+    assert cases.loc["liftoff_speed", "psi_rope"] == pytest.approx(at_speed["psi_rope"], rel=1e-6)
