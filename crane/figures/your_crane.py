@@ -163,8 +163,8 @@ def summary_page(design, assessment, curves):
     else:
         lines.append(f"  model at {m['speed_m_s']:.3f} m/s: outside the model ({m['status']})")
     lines.append("")
-    lines.append("Codes: secondary transcriptions, not checked against the standard texts. Girder: "
-                 + a["girder_model"] + ".")
+    lines.append("Codes: secondary transcriptions, not checked against the standard texts.")
+    lines.append("Girder: " + a["girder_model"] + ".")
     fig.text(0.07, 0.915, "\n".join(lines), fontsize=7.6, family="monospace", va="top", linespacing=1.35)
     ax = fig.add_axes((0.12, 0.1, 0.82, 0.3))
     v = curves.index.to_numpy()
