@@ -50,7 +50,8 @@ def test_summary_text_is_aligned_and_as_dict_unchanged(table1):
     s._repr_pretty_(Printer(), False)
     assert printed == [str(s)]
     d = s.as_dict()
-    assert isinstance(d, dict) and d["q1_max_m"] == s.q1_max_m and set(d) == set(Summary.__dataclass_fields__)
+    assert isinstance(d, dict) and d["q1_max_m"] == s.q1_max_m
+    assert set(d) == set(Summary.__dataclass_fields__) - set(BEAM_FIELDS)   # a beam's fields only on a beam
     assert repr(s).startswith("Summary(case='lifting'")  # repr stays the dataclass's
 
 

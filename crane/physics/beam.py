@@ -320,7 +320,7 @@ def quasi_static_stiffness(EI, L, a):
 
     Examples
     --------
-    >>> round(quasi_static_stiffness(1.0, 1.0, 0.5), 9)
+    >>> round(float(quasi_static_stiffness(1.0, 1.0, 0.5)), 9)
     48.0
     """
     a = np.asarray(a, dtype=float)
