@@ -933,3 +933,102 @@ INPUTS["08"] = [
     Input("0811f359", "to $m_2$ = 250 kg", "Table 1's load"),
     Input("0811f359", "$T = 1.5 \\times", "Table 1's T"),
 ]
+
+# ==== 09 · Is three masses enough? ================================================================
+from crane.analysis import beam as bm                                    # noqa: E402
+from crane.physics.beam import STEEL_ZETA, lumped_equivalent             # noqa: E402
+
+
+@lru_cache(maxsize=None)
+def beam_crane(span=None):
+    crane = bm.table1_crane(P)
+    if span is None:
+        return crane
+    return bm.Crane("span", P, crane.girder.with_options(span=span), max(0.2, 2.5 / crane.girder.with_options(
+        span=span).girder_frequencies_hz()[0]))
+
+
+@lru_cache(maxsize=None)
+def beam(modes, a_over_L=0.5, zeta=None, span=None):
+    """The summary of a beam run as the notebook makes it."""
+    return bm.beam_run(beam_crane(span), modes, a_over_L, zeta=zeta).summary
+
+
+@lru_cache(maxsize=None)
+def beam_study():
+    return bm.convergence(bm.table1_crane(P))
+
+
+@lru_cache(maxsize=None)
+def trolley_rows():
+    return {r["a_over_L"]: r for r in bm.trolley_positions(bm.table1_crane(P), modes=64)}
+
+
+def three_at(a_over_L, zeta=None, span=None):
+    crane = beam_crane(span)
+    return solve(bm.three_mass_at(crane, a_over_L, zeta), "lifting", t_end=crane.window).summary.psi_girder
+
+
+CLAIMS["09"] = [
+    C("nb09-01", "factor 0.5 |", lambda: lumped_equivalent(bm.table1_crane(P).girder)[0]
+      / (bm.table1_crane(P).girder.mu * bm.table1_crane(P).girder.span)),
+    C("nb09-01", r"EI/L^3 = 48.7\,EI/L^3$", lambda: math.pi**4 / 2),
+    C("nb09-01", "The sine gives 0.5 and 48.7", lambda: 0.5, value="0.5"),
+    C("nb09-01", "The sine gives 0.5 and 48.7", lambda: math.pi**4 / 2, value="48.7"),
+    C("nb09-01", "17/35 = 0.486", lambda: bm.static_shape_factor(0.5)),
+    C("nb09-09", r"$\psi_{q1}$ is 1.473 with one mode", lambda: beam(1).psi_girder),
+    C("nb09-09", "and 1.472 with 64", lambda: beam(64).psi_girder),
+    C("nb09-09", "within 0.06 % of the beam's", lambda: 100 * beam_study()["three_mass_error"]["psi_q1"]),
+    C("nb09-09", r"one mode $\psi_M$ = 1.194", lambda: beam(1).psi_moment),
+    C("nb09-09", "one sine is 19 % short", lambda: 100 * (1 - beam(1).psi_moment / beam(1).psi_girder)),
+    C("nb09-09", r"$8/\pi^2 = 0.81$", lambda: 8 / math.pi**2),
+    C("nb09-09", "With 64 modes it is 1.452", lambda: beam(64).psi_moment),
+    C("nb09-09", "converged value is\n  1.461", lambda: beam_study()["converged"]["psi_moment"], value="1.461"),
+    C("nb09-09", "within 0.85 %", lambda: 100 * beam_study()["three_mass_error"]["psi_moment"]),
+    C("nb09-12", r"the same $\psi$ = 1.473 everywhere", lambda: max(r["psi_three_mass"] for r in trolley_rows().values())),
+    C("nb09-12", r"gives $\psi_{q1}$ = 1.451", lambda: trolley_rows()[0.05]["psi_q1"]),
+    C("nb09-12", r"and $\psi_M$ = 1.366", lambda: trolley_rows()[0.05]["psi_moment"]),
+    C("nb09-12", "deflection factor by 1.5 %", lambda: 100 * trolley_rows()[0.05]["error_q1"]),
+    C("nb09-12", "moment factor by 7.9 %", lambda: 100 * trolley_rows()[0.05]["error_moment"]),
+    C("nb09-12", "gives 1.5 % for the moment", lambda: 100 * trolley_rows()[0.5]["error_moment"]),
+    C("nb09-12", "0.85 % against", lambda: 100 * beam_study()["three_mass_error"]["psi_moment"]),
+    C("nb09-15", "stays at 1.194 with two modes", lambda: beam(2).psi_moment),
+    C("nb09-15", "jumps to 1.321 with three", lambda: beam(3).psi_moment),
+    C("nb09-15", "It falls to 0.317", lambda: beam(1, 0.1).psi_moment),
+    C("nb09-15", r"$\psi_{q1}$ stays at 1.473", lambda: beam(1, 0.1).psi_girder),
+    C("nb09-15", r"With 16 modes $\psi_M$ = 1.332", lambda: beam(16, 0.1).psi_moment),
+    C("nb09-15", r"$\psi_{q1}$ = 1.804 (three", lambda: beam(16, zeta=STEEL_ZETA).psi_girder),
+    C("nb09-15", "(three masses: 1.805)", lambda: three_at(0.5, STEEL_ZETA)),
+    C("nb09-15", r"$\psi_M$ = 1.734 with 16 modes", lambda: beam(16, zeta=STEEL_ZETA).psi_moment),
+    C("nb09-15", "1.760 with 64", lambda: beam(64, zeta=STEEL_ZETA).psi_moment),
+    C("nb09-15", "from 25.27 Hz", lambda: bm.table1_crane(P).girder.girder_frequencies_hz()[0]),
+    C("nb09-15", "to 2.81 Hz", lambda: beam_crane(15.0).girder.girder_frequencies_hz()[0]),
+    C("nb09-15", "grows to 35.02 mm", lambda: beam(8, span=15.0).q1_static_m * MM),
+    C("nb09-15", r"$\psi_{q1}$ = 1.469 (three masses: 1.470)", lambda: beam(8, span=15.0).psi_girder, value="1.469"),
+    C("nb09-15", r"$\psi_{q1}$ = 1.469 (three masses: 1.470)", lambda: three_at(0.5, span=15.0), value="1.470"),
+    C("nb09-16", "the factor 0.5 for the mass", lambda: 0.5),
+    C("nb09-16", "48.7 for the stiffness", lambda: math.pi**4 / 2),
+    C("nb09-16", "the beam's to\n  0.06 %", lambda: 100 * beam_study()["three_mass_error"]["psi_q1"], value="0.06"),
+    C("nb09-16", r"one mode gives $\psi_M$ = 1.194", lambda: beam(1).psi_moment),
+    C("nb09-16", "64 modes 1.452", lambda: beam(64).psi_moment),
+    C("nb09-16", "within 0.85 % of", lambda: 100 * beam_study()["three_mass_error"]["psi_moment"]),
+    C("nb09-16", "by 7.9 % in the moment", lambda: 100 * trolley_rows()[0.05]["error_moment"]),
+]
+INPUTS["09"] = [
+    "0.05", "0.5", "0.1", "15 m", "20 m", "330", "1.5 s",
+    Input("nb09-00", r"$m_1 = 0.493\,m_{nk}", "eq. (1) as printed"),
+    Input("nb09-01", "decrement of 0.05", "EN 1991-1-4, Table F.2"),
+    Input("nb09-01", r"$\zeta = 0.05/2\pi$", "the same decrement"),
+    Input("nb09-03", r"$a = 0.3\,L$", "the table's trolley position"),
+    Input("nb09-05", r"$a = 0.3\,L$", "the pictures' trolley position"),
+    Input("nb09-07", "$N$ = 1, 2, 4, ..., 64", "the study's modes"),
+    Input("nb09-07", r"$2\psi(64) - \psi(32)$", "the extrapolation's modes"),
+    Input("nb09-10", "for $a/L$ from 0.05 to 0.5", "the study's positions"),
+    Input("nb09-10", "the beam (64 modes)", "the study's modes"),
+    Input("nb09-12", "(against 64 modes;", "the study's modes"),
+    Input("nb09-12", "At $a/L$ = 0.05 the", "the study's nearest position"),
+    Input("nb09-15", "Set $N$ = 1, then 2, then 3", "the question's settings"),
+    Input("nb09-15", "With $N$ = 1, move the trolley to $a/L$ = 0.1", "the question's settings"),
+    Input("nb09-15", "with $N$ = 16 at midspan", "the question's setting"),
+    Input("nb09-16", "64 modes 1.452", "claimed"),
+]

@@ -33,7 +33,7 @@ from crane.params.units import MM
 
 pytestmark = pytest.mark.browser
 
-NOTEBOOKS = sorted(p.name for p in (B.ROOT / "notebooks").glob("0[1-8]_*.ipynb"))
+NOTEBOOKS = sorted(p.name for p in (B.ROOT / "notebooks").glob("0[1-9]_*.ipynb"))
 QUICK = (0.75,)
 #: The explorers whose peak marker is checked: notebook -> (case, slider label -> varied() name).
 PEAK_SLIDERS = {

@@ -32,7 +32,7 @@ import browser_support as B
 pytestmark = pytest.mark.browser
 
 NOTEBOOKS = sorted(p.name for p in (B.ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
-LECTURE_NOTEBOOKS = ["06_lifting_start.ipynb", "08_dynamic_factor.ipynb"]
+LECTURE_NOTEBOOKS = ["06_lifting_start.ipynb", "08_dynamic_factor.ipynb", "09_is_three_masses_enough.ipynb"]
 LECTURE_TEMPLATE = B.ROOT / "share" / "jupyter" / "voila" / "templates" / "lecture"
 LOCAL_HOSTS = {"127.0.0.1", "localhost", "::1", "[::1]"}
 SEEN = B.OUT / "figures_seen.json"

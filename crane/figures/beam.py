@@ -127,55 +127,65 @@ class BeamRunFigure:
                             f"three masses $\\psi$ = {three.summary.psi_girder:.3f}")
 
 
-def convergence_figure(studies, figsize=(8.8, 3.9)):
+def convergence_figure(studies, fig=None, figsize=(8.8, 3.9)):
     """ψ against N (left) and the distance from the converged value (right), for each study.
 
     Parameters
     ----------
     studies : list of dict
         :func:`crane.analysis.beam.convergence` results.
+    fig : matplotlib Figure, optional
+        Drawn into (a notebook's ``plt.figure``); default a new one.
 
     Returns
     -------
     matplotlib Figure
     """
-    fig, (ax_psi, ax_err) = live_figure(1, 2, figsize=figsize, layout="constrained")
+    fig = fig if fig is not None else live_figure(figsize=figsize, layout="constrained")
+    ax_psi, ax_err = fig.subplots(1, 2)
     styles = {"psi_q1": ("o", "-", "deflection under the trolley"), "psi_moment": ("s", "--", "moment under the trolley")}
     colors = (BEAM_COLOR, "#7b3294")
     for study, color in zip(studies, colors):
         N = np.array([r["modes"] for r in study["rows"]])
         for key, (marker, ls, what) in styles.items():
             psi = np.array([r[key] for r in study["rows"]])
-            ax_psi.semilogx(N, psi, marker=marker, ls=ls, color=color, label=f"{what}, {study['crane']}", base=2)
+            ax_psi.plot(N, psi, marker=marker, ls=ls, color=color, label=f"{what}, {study['crane']}")
             err = np.abs(psi / study["converged"][key] - 1.0)
-            keep = err > 0
-            ax_err.loglog(N[:-1][keep[:-1]], err[:-1][keep[:-1]], marker=marker, ls=ls, color=color, base=2)
+            keep = err[:-1] > 0            # the largest N is the reference of the deflections
+            ax_err.plot(N[:-1][keep], err[:-1][keep], marker=marker, ls=ls, color=color)
         ax_psi.axhline(study["three_mass"], color=color, lw=1.0, ls=":", label=f"three masses, {study['crane']}")
     N_ref = np.array([4.0, 64.0])
-    ax_err.loglog(N_ref, 0.25 * (N_ref / 4.0) ** -1.0, color="0.5", lw=1.0, base=2)
-    ax_err.text(16, 0.25 / 4.0 * 1.25, r"$\propto N^{-1}$", color="0.4", fontsize=text_size(9))
+    ax_err.plot(N_ref, 0.25 * (N_ref / 4.0) ** -1.0, color="0.5", lw=1.0)
+    ax_err.text(16, 0.25 / 4.0 * 1.4, r"$\propto N^{-1}$", color="0.4", fontsize=text_size(9))
     ax_err.axhline(0.01, color="#c0392b", lw=1.0, ls=":")
-    ax_err.text(1.05, 0.0115, "1 %", color="#c0392b", fontsize=text_size(9))
+    ax_err.text(1.05, 0.0125, "1 %", color="#c0392b", fontsize=text_size(9))
+    for ax in (ax_psi, ax_err):
+        ax.set_xscale("log", base=2)
+        ax.set_xticks([1, 2, 4, 8, 16, 32, 64], ["1", "2", "4", "8", "16", "32", "64"])
+    ax_err.set_yscale("log")
     ax_psi.set_xlabel("Number of modes $N$")
     ax_psi.set_ylabel(r"Dynamic factor $\psi$ [-]")
     ax_err.set_xlabel("Number of modes $N$")
     ax_err.set_ylabel(r"$|\psi(N)/\psi_\infty - 1|$ [-]")
     for ax in (ax_psi, ax_err):
         ax.grid(alpha=0.3, which="both")
-    ax_psi.legend(fontsize=7.5, loc="lower right")
-    fig.suptitle("Lifting from rest: the deflection converges at once, the moment only as 1/N", fontsize=text_size(10))
+    fig.legend(*ax_psi.get_legend_handles_labels(), loc="outside lower center", ncols=2, fontsize=text_size(8),
+               frameon=False)
     return fig
 
 
-def trolley_figure(rows, figsize=(8.8, 3.8)):
+def trolley_figure(rows, fig=None, figsize=(8.8, 3.8)):
     """Factors (left) and peak moments (right) against the trolley position a/L.
 
     Parameters
     ----------
     rows : list of dict
         :func:`crane.analysis.beam.trolley_positions`.
+    fig : matplotlib Figure, optional
+        Drawn into; default a new one.
     """
-    fig, (ax_psi, ax_m) = live_figure(1, 2, figsize=figsize, layout="constrained")
+    fig = fig if fig is not None else live_figure(figsize=figsize, layout="constrained")
+    ax_psi, ax_m = fig.subplots(1, 2)
     a = np.array([r["a_over_L"] for r in rows])
     ax_psi.plot(a, [r["psi_q1"] for r in rows], "o-", color=BEAM_COLOR, label=r"beam: $\psi$ of $q_1$")
     ax_psi.plot(a, [r["psi_moment"] for r in rows], "s--", color=BEAM_COLOR, label=r"beam: $\psi_M$ of the moment")
@@ -193,7 +203,7 @@ def trolley_figure(rows, figsize=(8.8, 3.8)):
     return fig
 
 
-def mode_shapes_figure(model, count=4, figsize=(8.8, 3.4)):
+def mode_shapes_figure(model, count=4, fig=None, figsize=(8.8, 3.4)):
     """The first ``count`` undamped modes (drum free, rigid-body mode left out), the girder along the span.
 
     Each panel draws the girder's deflection w(x) of the mode, scaled to 1 at its largest, and
@@ -206,7 +216,8 @@ def mode_shapes_figure(model, count=4, figsize=(8.8, 3.4)):
     omega2, vectors = omega2[keep][:count], vectors[:, keep][:, :count]
     g = model.girder
     x = np.linspace(0.0, g.span, 201)
-    fig, axes = live_figure(1, len(omega2), figsize=figsize, layout="constrained", sharey=True)
+    fig = fig if fig is not None else live_figure(figsize=figsize, layout="constrained")
+    axes = fig.subplots(1, len(omega2), sharey=True)
     for ax, w2, v in zip(np.atleast_1d(axes), omega2, vectors.T):
         w = g.deflection_along(v[: g.modes], x)
         scale = max(np.max(np.abs(w)), abs(v[-2]), abs(v[-1]))
