@@ -960,8 +960,8 @@ def beam_study():
 
 
 @lru_cache(maxsize=None)
-def trolley_rows():
-    return {r["a_over_L"]: r for r in bm.trolley_positions(bm.table1_crane(P), modes=64)}
+def trolley_rows(modes=32, positions=bm.POSITIONS):
+    return {r["a_over_L"]: r for r in bm.trolley_positions(bm.table1_crane(P), positions, modes=modes)}
 
 
 def three_at(a_over_L, zeta=None, span=None):
@@ -987,11 +987,11 @@ CLAIMS["09"] = [
     C("nb09-09", "within 0.85 %", lambda: 100 * beam_study()["three_mass_error"]["psi_moment"]),
     C("nb09-12", r"the same $\psi$ = 1.473 everywhere", lambda: max(r["psi_three_mass"] for r in trolley_rows().values())),
     C("nb09-12", r"gives $\psi_{q1}$ = 1.451", lambda: trolley_rows()[0.05]["psi_q1"]),
-    C("nb09-12", r"and $\psi_M$ = 1.366", lambda: trolley_rows()[0.05]["psi_moment"]),
+    C("nb09-12", r"and $\psi_M$ = 1.390", lambda: trolley_rows()[0.05]["psi_moment_converged"]),
     C("nb09-12", "deflection factor by 1.5 %", lambda: 100 * trolley_rows()[0.05]["error_q1"]),
-    C("nb09-12", "moment factor by 7.9 %", lambda: 100 * trolley_rows()[0.05]["error_moment"]),
-    C("nb09-12", "gives 1.5 % for the moment", lambda: 100 * trolley_rows()[0.5]["error_moment"]),
-    C("nb09-12", "0.85 % against", lambda: 100 * beam_study()["three_mass_error"]["psi_moment"]),
+    C("nb09-12", "moment factor by 6.0 %", lambda: 100 * trolley_rows()[0.05]["error_moment"]),
+    C("nb09-12", "the excess is 4.9 %", lambda: 100 * trolley_rows(64, (0.05,))[0.05]["error_moment"]),
+    C("nb09-12", "At midspan it is 0.85 %", lambda: 100 * trolley_rows()[0.5]["error_moment"]),
     C("nb09-15", "stays at 1.194 with two modes", lambda: beam(2).psi_moment),
     C("nb09-15", "jumps to 1.321 with three", lambda: beam(3).psi_moment),
     C("nb09-15", "It falls to 0.317", lambda: beam(1, 0.1).psi_moment),
@@ -1012,7 +1012,8 @@ CLAIMS["09"] = [
     C("nb09-16", r"one mode gives $\psi_M$ = 1.194", lambda: beam(1).psi_moment),
     C("nb09-16", "64 modes 1.452", lambda: beam(64).psi_moment),
     C("nb09-16", "within 0.85 % of", lambda: 100 * beam_study()["three_mass_error"]["psi_moment"]),
-    C("nb09-16", "by 7.9 % in the moment", lambda: 100 * trolley_rows()[0.05]["error_moment"]),
+    C("nb09-16", "by 4.9–6.0 % in the", lambda: 100 * trolley_rows(64, (0.05,))[0.05]["error_moment"], value="4.9"),
+    C("nb09-16", "by 4.9–6.0 % in the", lambda: 100 * trolley_rows()[0.05]["error_moment"], value="6.0"),
 ]
 INPUTS["09"] = [
     "0.05", "0.5", "0.1", "15 m", "20 m", "330", "1.5 s",
@@ -1024,8 +1025,7 @@ INPUTS["09"] = [
     Input("nb09-07", "$N$ = 1, 2, 4, ..., 64", "the study's modes"),
     Input("nb09-07", r"$2\psi(64) - \psi(32)$", "the extrapolation's modes"),
     Input("nb09-10", "for $a/L$ from 0.05 to 0.5", "the study's positions"),
-    Input("nb09-10", "the beam (64 modes)", "the study's modes"),
-    Input("nb09-12", "(against 64 modes;", "the study's modes"),
+    Input("nb09-12", "from 32\nand 64 modes", "the modes of the extrapolation"),
     Input("nb09-12", "At $a/L$ = 0.05 the", "the study's nearest position"),
     Input("nb09-15", "Set $N$ = 1, then 2, then 3", "the question's settings"),
     Input("nb09-15", "With $N$ = 1, move the trolley to $a/L$ = 0.1", "the question's settings"),

@@ -46,7 +46,8 @@ class Crane:
 
 def table1_crane(params):
     """Table 1's crane on the span the workbook assumes, 5 m (EI from c1, μ from m1; no trolley mass)."""
-    return Crane("Table 1 (L = 5 m assumed)", params, BeamGirder.from_params(params), 0.2,
+    # the lifting peak comes in the girder's first swing (23 ms): 2.5 of its periods of 40 ms
+    return Crane("Table 1 (L = 5 m assumed)", params, BeamGirder.from_params(params), 0.1,
                  "EI = c1 L³/48 = 4.92e6 N m², μ = m1/(0.493 L) = 30.4 kg/m, m_kol = 0")
 
 
@@ -137,27 +138,37 @@ def three_mass_at(crane, a_over_L, zeta=None):
     return crane.params.with_values(m1=m1, c1=c, b1=2.0 * z * math.sqrt(c * m1))
 
 
-def trolley_positions(crane, positions=POSITIONS, modes=16, case="lifting", zeta=None):
+def trolley_positions(crane, positions=POSITIONS, modes=32, case="lifting", zeta=None):
     """The trolley anywhere: for each a/L the beam's factors and moments beside a three-mass model at a.
+
+    The moments are extrapolated from N and N/2 modes, M∞ = 2 M(N) − M(N/2) (their error falls
+    as 1/N, :func:`convergence`); the deflection is the N modes' (converged long before).
 
     Returns
     -------
     list of dict
-        ``a_over_L``, ``c_a_N_m`` (c(a)), ``psi_q1`` and ``psi_moment`` of the beam (N modes),
-        ``moment_max_N_m`` under the trolley and ``moment_mid_max_N_m`` at midspan (the stress
-        there is σ = M/W), ``psi_three_mass`` of the three-mass model at a and its error against
-        the beam's ψ_q1 and ψ_M.
+        ``a_over_L``, ``c_a_N_m`` (c(a)), ``psi_q1`` of the beam (N modes), ``psi_moment`` (N modes)
+        and ``psi_moment_converged`` (extrapolated), ``moment_max_N_m`` under the trolley and
+        ``moment_mid_max_N_m`` at midspan (extrapolated; the stress there is σ = M/W),
+        ``psi_three_mass`` of the three-mass model at a and its errors against the beam's ψ_q1
+        (``error_q1``) and the converged ψ_M (``error_moment``).
     """
     out = []
     for a in positions:
-        r = beam_run(crane, modes, a, case, zeta=zeta)
-        s = r.summary
+        runs = [beam_run(crane, n, a, case, zeta=zeta) for n in (modes // 2, modes)]
+        peaks = []
+        for r in runs:
+            g = r.model.girder
+            mid_row = np.zeros(2 * r.n + 3)
+            mid_row[: g.modes] = g.EI * g.wavenumbers**2 * g.shape(0.5 * g.span)
+            peaks.append((r.summary.psi_moment, r.summary.moment_max_N_m, r.peak(mid_row)[1]))
+        (psi_h, M_h, mid_h), (psi_n, M_n, mid_n) = peaks
+        s = runs[1].summary
         three = solve(three_mass_at(crane, a, zeta), case, t_end=crane.window).summary.psi_girder
-        g = r.model.girder
-        mid_row = np.zeros(2 * r.n + 3)
-        mid_row[: g.modes] = g.EI * g.wavenumbers**2 * g.shape(0.5 * g.span)
-        out.append(dict(a_over_L=a, c_a_N_m=float(g.quasi_static_stiffness()), psi_q1=s.psi_girder,
-                        psi_moment=s.psi_moment, moment_max_N_m=s.moment_max_N_m,
-                        moment_mid_max_N_m=r.peak(mid_row)[1], psi_three_mass=three,
-                        error_q1=three / s.psi_girder - 1.0, error_moment=three / s.psi_moment - 1.0))
+        psi_inf = 2.0 * psi_n - psi_h
+        out.append(dict(a_over_L=a, c_a_N_m=float(runs[1].model.girder.quasi_static_stiffness()),
+                        psi_q1=s.psi_girder, psi_moment=psi_n, psi_moment_converged=psi_inf,
+                        moment_max_N_m=2.0 * M_n - M_h, moment_mid_max_N_m=2.0 * mid_n - mid_h,
+                        psi_three_mass=three, error_q1=three / s.psi_girder - 1.0,
+                        error_moment=three / psi_inf - 1.0))
     return out

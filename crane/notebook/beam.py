@@ -20,7 +20,9 @@ from crane.params.units import KN, MM
 from crane.physics.beam import STEEL_ZETA, BeamGirder
 from crane.notebook.widgets import SLIDERS, LiveFigure, SliderSpec, make_slider, readout_table
 
-DAMPING = {"the crane's (Table 1: ζ = 0.504)": "crane", f"a steel girder's (ζ = {STEEL_ZETA:.4f})": "steel"}
+DAMPING = {"Table 1's ζ = 0.504": "crane", f"steel, ζ = {STEEL_ZETA:.4f}": "steel"}
+#: Two columns of sliders, so that every slider is on screen with the figure it drives (1366 × 768).
+_NARROW = dict(style={"description_width": "12.5em"}, layout={"width": "29em"})
 
 
 class BeamExplorer(LiveFigure):
@@ -47,31 +49,34 @@ class BeamExplorer(LiveFigure):
         self.base = params or CraneParameters.from_table1()
         self.girder0 = BeamGirder.from_params(self.base) if span is None else BeamGirder.from_params(self.base, span)
         g = self.girder0
-        self.figure = BeamRunFigure()
+        self.figure = BeamRunFigure(figsize=(8.8, 4.5))
         self.window_ms = 200
         sliders = {
             "modes": W.IntSlider(value=modes, min=1, max=16, step=1, description="modes N",
-                                 continuous_update=True, style={"description_width": "14em"},
-                                 layout=W.Layout(width="32em")),
-            "a_over_L": make_slider("a_over_L", a_over_L, spec=SliderSpec("trolley position a/L", "-", 0.05, 0.5,
-                                                                          0.01)),
-            "span": make_slider("span", g.span, spec=SliderSpec("span L (section kept)", "m", 2.5, 15.0, 0.25)),
-            "T": make_slider("T", self.base.T),
-            "load": make_slider("load", self.base.m2),
-            "t_ms": W.IntSlider(value=0, min=0, max=self.window_ms, step=1, description="girder drawn at t [ms]",
-                                continuous_update=True, style={"description_width": "14em"},
-                                layout=W.Layout(width="32em")),
+                                 continuous_update=True, **_NARROW),
+            "a_over_L": make_slider("a_over_L", a_over_L, spec=SliderSpec("trolley a/L", "-", 0.05, 0.5, 0.01),
+                                    **_NARROW),
+            "span": make_slider("span", g.span, spec=SliderSpec("span L", "m", 2.5, 15.0, 0.25), **_NARROW),
+            "T": make_slider("T", self.base.T, **_NARROW),
+            "load": make_slider("load", self.base.m2, **_NARROW),
+            "t_ms": W.IntSlider(value=0, min=0, max=self.window_ms, step=1, description="girder at t [ms]",
+                                continuous_update=True, **_NARROW),
         }
         sliders["modes"].unit = ""
         sliders["t_ms"].unit = "ms"
         self.damping = W.ToggleButtons(options=list(DAMPING.items()), value="crane", description="modal damping",
-                                       style={"description_width": "14em", "button_width": "16em"})
-        self.play = W.Play(value=0, min=0, max=self.window_ms, step=2, interval=60, description="run the girder")
+                                       style={"description_width": "12.5em", "button_width": "13em"})
+        self.play = W.Play(value=0, min=0, max=self.window_ms, step=2, interval=60, description="run the girder",
+                           layout={"width": "9em"})
         W.jslink((self.play, "value"), (sliders["t_ms"], "value"))
         self.result = self.three = None
         self._key = None
         super().__init__(sliders, self.figure.fig, controls=(self.damping,))
-        self._widget.children = (W.VBox([*sliders.values(), self.play, self.damping]), *self._widget.children[1:])
+        s = sliders
+        controls = W.VBox([W.HBox([W.VBox([s["modes"], s["a_over_L"], s["span"]]),
+                                   W.VBox([s["T"], s["load"], s["t_ms"]])]),
+                           W.HBox([self.damping, self.play])])
+        self._widget.children = (controls, *self._widget.children[1:])
         self.update()
         freeze_layout(self.fig)
 
