@@ -85,6 +85,33 @@ def single_scenario(repeat=30):
     return out
 
 
+def beam(repeat=5):
+    """The girder as a beam (:mod:`crane.physics.beam`): exact lifting 0-3 s of Table 1's beam [ms].
+
+    ``beam_N_1ms_ms``: at the 1 ms output step (the issue's measure; the step check refuses it
+    for N >= 3, whose fastest modes 1 ms does not resolve, so it runs with ``allow_coarse``);
+    ``beam_N_resolved_ms``: at the step that resolves the fastest mode (what ``solve(..., dt=None)``
+    and ``--girder beam`` use), with its step and sample count; the summary (peaks on the exact
+    solution) separately.
+    """
+    from crane.physics.beam import BeamGirder
+
+    p = CraneParameters.from_table1()
+    out = {}
+    for N in (8, 16):
+        g = BeamGirder.from_params(p, modes=N)
+        out[f"beam_{N}_1ms_ms"] = 1e3 * median_time(
+            lambda: solve(p, "lifting", girder=g, t_end=T_END, dt=DT, allow_coarse=True), repeat)
+        r = solve(p, "lifting", girder=g, t_end=T_END, dt=None)
+        out[f"beam_{N}_resolved_step_ms"] = 1e3 * float(r.t[1] - r.t[0])
+        out[f"beam_{N}_resolved_ms"] = 1e3 * median_time(lambda: solve(p, "lifting", girder=g, t_end=T_END, dt=None),
+                                                         max(2, repeat // 2))
+        out[f"beam_{N}_resolved_summary_ms"] = 1e3 * median_time(
+            lambda: solve(p, "lifting", girder=g, t_end=T_END, dt=None).summary, max(2, repeat // 2)) \
+            - out[f"beam_{N}_resolved_ms"]
+    return out
+
+
 def sweep(n=100, repeat=3):
     """Time [s] of an n × n sweep over T and load (lifting): ψ and peak deflection."""
     p = CraneParameters.from_table1()
@@ -208,6 +235,7 @@ def run(skip_notebooks=False):
     data["sweep_50x50_s"] = sweep(50)
     data["slider_median_ms"], data["slider_p95_ms"], data["full_redraw_ms"] = slider()
     data["explorer_sliders_ms"] = explorer_sliders()
+    data.update(beam())
     data["notebooks_s"] = None if skip_notebooks else notebooks()
     return data
 
@@ -220,6 +248,8 @@ TARGETS = [
     ("slider_median_ms", "slider update median [ms]", lambda d: d["slider_median_ms"] < 20, "< 20 ms"),
     ("slider_p95_ms", "slider update 95th pct [ms]", lambda d: d["slider_p95_ms"] < 40, "< 40 ms"),
     ("notebooks_s", "all notebooks [s]", lambda d: d["notebooks_s"] is None or d["notebooks_s"] < 120, "< 120 s"),
+    ("beam_16_1ms_ms", "beam N = 16, 1 ms [ms]", lambda d: d["beam_16_1ms_ms"] <= 5.0, "<= 5 ms"),
+    ("beam_16_resolved_ms", "beam N = 16, resolved [ms]", lambda d: d["beam_16_resolved_ms"] <= 5.0, "<= 5 ms"),
 ]
 
 
@@ -241,6 +271,14 @@ def table(data):
         ("slider_p95_ms", "slider change in the kernel, 95th percentile [ms]"),
         ("full_redraw_ms", "full matplotlib draw of the six-panel figure (an export) [ms]"),
         ("notebooks_s", "all notebooks [s]"),
+        ("beam_8_1ms_ms", "beam, 8 modes, lifting 0-3 s at 1 ms (allow_coarse) [ms]"),
+        ("beam_8_resolved_step_ms", "beam, 8 modes: step that resolves the fastest mode [ms]"),
+        ("beam_8_resolved_ms", "beam, 8 modes, lifting 0-3 s at that step [ms]"),
+        ("beam_8_resolved_summary_ms", "beam, 8 modes: its summary (exact peaks) [ms]"),
+        ("beam_16_1ms_ms", "beam, 16 modes, lifting 0-3 s at 1 ms (allow_coarse) [ms]"),
+        ("beam_16_resolved_step_ms", "beam, 16 modes: step that resolves the fastest mode [ms]"),
+        ("beam_16_resolved_ms", "beam, 16 modes, lifting 0-3 s at that step [ms]"),
+        ("beam_16_resolved_summary_ms", "beam, 16 modes: its summary (exact peaks) [ms]"),
     ):
         value = data.get(name)
         target = next(((t[3], t[2](data)) for t in TARGETS if t[0] == name), ("", None))
