@@ -168,7 +168,8 @@ def test_lecture_page_shows_every_figure(name, workbook, lecture_browser, expect
         page = lecture_browser.new_page()
         _watch(page)
         try:
-            page.goto(f"{server.base}/")
+            # Voila streams the page while the notebook runs: wait on what is on it, not on the load event
+            page.goto(f"{server.base}/", wait_until="commit", timeout=120_000)
             B.poll(lambda: page.evaluate("() => !!document.querySelector('.jupyter-matplotlib-canvas-div, .crane-figure')"),
                    180, "the first figure on the lecture page", 0.3)
             B.poll(lambda: page.locator(".jupyter-matplotlib-canvas-div, .crane-figure").count() >= want["count"], 120,

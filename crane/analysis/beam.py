@@ -46,8 +46,8 @@ class Crane:
 
 def table1_crane(params):
     """Table 1's crane on the span the workbook assumes, 5 m (EI from c1, μ from m1; no trolley mass)."""
-    # the lifting peak comes in the girder's first swing (23 ms): 2.5 of its periods of 40 ms
-    return Crane("Table 1 (L = 5 m assumed)", params, BeamGirder.from_params(params), 0.1,
+    # the lifting peak comes in the girder's first swing, at 23 ms (its period is 40 ms): 50 ms hold it
+    return Crane("Table 1 (L = 5 m assumed)", params, BeamGirder.from_params(params), 0.05,
                  "EI = c1 L³/48 = 4.92e6 N m², μ = m1/(0.493 L) = 30.4 kg/m, m_kol = 0")
 
 
@@ -63,7 +63,8 @@ def long_span_crane(params):
     m1, c1 = 0.493 * mu * L, 48.0 * EI / L**3
     three = params.with_values(m1=m1, c1=c1, b1=2.0 * zeta * math.sqrt(c1 * m1))
     girder = BeamGirder(span=L, EI=EI, mu=mu, trolley_mass=0.0)
-    return Crane("long span (IPE 330, L = 20 m)", three, girder, 1.0,
+    # its first swing peaks at 0.21 s (period 0.36 s)
+    return Crane("long span (IPE 330, L = 20 m)", three, girder, 0.4,
                  "Table 1's hoist; EI = 2.47e7 N m², μ = 49.1 kg/m, ζ = 0.504")
 
 
