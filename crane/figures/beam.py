@@ -11,7 +11,7 @@ Lengths in mm, moments in kN m, times in s or ms on screen; SI in the data.
 """
 import numpy as np
 
-from crane.figures.plotting import fit_y, live_figure, text_size
+from crane.figures.plotting import fit_y, lecture_text, live_figure, text_size
 from crane.params.units import KN, MM
 
 BEAM_COLOR = "#2c5d9e"
@@ -146,17 +146,18 @@ def convergence_figure(studies, fig=None, figsize=(8.8, 3.9)):
     """
     fig = fig if fig is not None else live_figure(figsize=figsize, layout="constrained")
     ax_psi, ax_err = fig.subplots(1, 2)
-    styles = {"psi_q1": ("o", "-", "deflection under the trolley"), "psi_moment": ("s", "--", "moment under the trolley")}
+    styles = {"psi_q1": ("o", "-", r"$\psi$ of $q_1$"), "psi_moment": ("s", "--", r"$\psi_M$ of the moment")}
     colors = (BEAM_COLOR, "#7b3294")
     for study, color in zip(studies, colors):
         N = np.array([r["modes"] for r in study["rows"]])
         for key, (marker, ls, what) in styles.items():
             psi = np.array([r[key] for r in study["rows"]])
-            ax_psi.plot(N, psi, marker=marker, ls=ls, color=color, label=f"{what}, {study['crane']}")
+            ax_psi.plot(N, psi, marker=marker, ls=ls, color=color, label=f"{study['crane'].split(' (')[0]}: {what}")
             err = np.abs(psi / study["converged"][key] - 1.0)
             keep = err[:-1] > 0            # the largest N is the reference of the deflections
             ax_err.plot(N[:-1][keep], err[:-1][keep], marker=marker, ls=ls, color=color)
-        ax_psi.axhline(study["three_mass"], color=color, lw=1.0, ls=":", label=f"three masses, {study['crane']}")
+        ax_psi.axhline(study["three_mass"], color=color, lw=1.0, ls=":",
+                       label=f"{study['crane'].split(' (')[0]}: three masses")
     N_ref = np.array([4.0, 64.0])
     ax_err.plot(N_ref, 0.25 * (N_ref / 4.0) ** -1.0, color="0.5", lw=1.0)
     ax_err.text(16, 0.25 / 4.0 * 1.4, r"$\propto N^{-1}$", color="0.4", fontsize=text_size(9))
@@ -172,9 +173,9 @@ def convergence_figure(studies, fig=None, figsize=(8.8, 3.9)):
     ax_err.set_ylabel(r"$|\psi(N)/\psi_\infty - 1|$ [-]")
     for ax in (ax_psi, ax_err):
         ax.grid(alpha=0.3, which="both")
-    fig.legend(*ax_psi.get_legend_handles_labels(), loc="outside lower center", ncols=2, fontsize=text_size(8),
+    fig.legend(*ax_psi.get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=text_size(8.5),
                frameon=False)
-    return fig
+    return lecture_text(fig)
 
 
 def trolley_figure(rows, fig=None, figsize=(8.8, 3.8)):
@@ -203,7 +204,7 @@ def trolley_figure(rows, fig=None, figsize=(8.8, 3.8)):
     ax_m.legend(fontsize=8, loc="lower right")
     for ax in (ax_psi, ax_m):
         ax.grid(alpha=0.3)
-    return fig
+    return lecture_text(fig)
 
 
 def mode_shapes_figure(model, count=4, fig=None, figsize=(8.8, 3.4)):
@@ -233,4 +234,4 @@ def mode_shapes_figure(model, count=4, fig=None, figsize=(8.8, 3.4)):
         ax.grid(alpha=0.3)
         ax.invert_yaxis() if not ax.yaxis_inverted() else None
     np.atleast_1d(axes)[0].set_ylabel("Girder shape (down) [-]")
-    return fig
+    return lecture_text(fig)
