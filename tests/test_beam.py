@@ -212,3 +212,29 @@ def test_the_lumped_model_is_unchanged_by_the_girder_interface(table1):
     assert m.n_coordinates == 3
     assert np.array_equal(m.transform, np.eye(3))
     assert m.damping_matrix.tolist() == [[table1.b1, 0, 0], [0, table1.b2, 0], [0, 0, 0]]
+
+
+# -- the beam's sweep ------------------------------------------------------------------------------
+def test_beam_sweep_is_the_solvers_run(table1, beam):
+    """Over a/L × T the closed form of the girder identity gives the solver's peaks (its full 3 s runs)."""
+    from crane.numerics.sweep_beam import beam_sweep
+
+    g = beam.with_options(modes=6)
+    positions, times = [0.5, 0.15], [1.5, 0.05]
+    s = beam_sweep(table1, g, positions, times)
+    assert s.psi_q1.shape == (2, 2)
+    for i, a in enumerate(positions):
+        for j, T in enumerate(times):
+            r = solve(table1.varied(T=T), "lifting", girder=g.with_options(a_over_L=a), dt=None, t_end=3.0).summary
+            assert s.psi_q1[i, j] == pytest.approx(r.psi_girder, rel=1e-10)
+            assert s.psi_moment[i, j] == pytest.approx(r.psi_moment, rel=1e-10)
+            assert s.t_q1_max_s[i, j] == pytest.approx(r.t_q1_max_s, abs=1e-9)
+    # a shorter start raises both factors
+    assert np.all(s.psi_q1[:, 1] > s.psi_q1[:, 0] + 0.1)
+
+
+def test_beam_sweep_refuses_an_empty_grid(table1, beam):
+    from crane.numerics.sweep_beam import beam_sweep
+
+    with pytest.raises(CraneInputError, match="non-empty 1-D grids"):
+        beam_sweep(table1, beam, [], [1.5])

@@ -109,6 +109,11 @@ def beam(repeat=5):
         out[f"beam_{N}_resolved_summary_ms"] = 1e3 * median_time(
             lambda: solve(p, "lifting", girder=g, t_end=T_END, dt=None).summary, max(2, repeat // 2)) \
             - out[f"beam_{N}_resolved_ms"]
+    from crane.numerics.sweep_beam import beam_sweep
+
+    g8 = BeamGirder.from_params(p, modes=8)
+    a, T = np.linspace(0.05, 0.5, 50), np.linspace(0.2, 5.0, 50)
+    out["beam_sweep_50x50_s"] = median_time(lambda: beam_sweep(p, g8, a, T), 2)
     return out
 
 
@@ -250,6 +255,7 @@ TARGETS = [
     ("notebooks_s", "all notebooks [s]", lambda d: d["notebooks_s"] is None or d["notebooks_s"] < 120, "< 120 s"),
     ("beam_16_1ms_ms", "beam N = 16, 1 ms [ms]", lambda d: d["beam_16_1ms_ms"] <= 5.0, "<= 5 ms"),
     ("beam_16_resolved_ms", "beam N = 16, resolved [ms]", lambda d: d["beam_16_resolved_ms"] <= 5.0, "<= 5 ms"),
+    ("beam_sweep_50x50_s", "beam sweep 50 x 50, N = 8 [s]", lambda d: d["beam_sweep_50x50_s"] <= 2.0, "<= 2 s"),
 ]
 
 
@@ -279,6 +285,7 @@ def table(data):
         ("beam_16_resolved_step_ms", "beam, 16 modes: step that resolves the fastest mode [ms]"),
         ("beam_16_resolved_ms", "beam, 16 modes, lifting 0-3 s at that step [ms]"),
         ("beam_16_resolved_summary_ms", "beam, 16 modes: its summary (exact peaks) [ms]"),
+        ("beam_sweep_50x50_s", "beam, 8 modes: 50 x 50 sweep over a/L and T [s]"),
     ):
         value = data.get(name)
         target = next(((t[3], t[2](data)) for t in TARGETS if t[0] == name), ("", None))
