@@ -192,7 +192,8 @@ def trolley_figure(rows, fig=None, figsize=(8.8, 3.8)):
     ax_psi, ax_m = fig.subplots(1, 2)
     a = np.array([r["a_over_L"] for r in rows])
     ax_psi.plot(a, [r["psi_q1"] for r in rows], "o-", color=BEAM_COLOR, label=r"beam: $\psi$ of $q_1$")
-    ax_psi.plot(a, [r["psi_moment"] for r in rows], "s--", color=BEAM_COLOR, label=r"beam: $\psi_M$ of the moment")
+    ax_psi.plot(a, [r["psi_moment_converged"] for r in rows], "s--", color=BEAM_COLOR,
+                label=r"beam: $\psi_M$ of the moment (converged)")
     ax_psi.plot(a, [r["psi_three_mass"] for r in rows], "^:", color=THREE_COLOR, label=r"three masses with $c(a)$")
     ax_psi.set_xlabel("Trolley position $a/L$ [-]")
     ax_psi.set_ylabel(r"Dynamic factor $\psi$ [-]")
