@@ -19,6 +19,20 @@ THREE_COLOR = "#d08a2e"
 STATIC_COLOR = "0.45"
 
 
+def _time_panel(ax, ylabel, three_label, static_label):
+    """A panel of an output against time: the beam's curve, the three masses' (dashed, on top: where they
+    agree both stay visible), the static value and a marker of the drawn time; the legend above it."""
+    (beam,) = ax.plot([], [], color=BEAM_COLOR, lw=2.0, label="beam, $N$ modes")
+    (three,) = ax.plot([], [], color=THREE_COLOR, lw=1.6, ls="--", label=three_label)
+    static = ax.axhline(0.0, color=STATIC_COLOR, ls=":", lw=1.0, label=static_label)
+    now = ax.axvline(0.0, color="0.3", lw=0.8)
+    ax.set_xlabel("Time $t$ [s]")
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8.5, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=2, frameon=False, borderaxespad=0.2)
+    return beam, three, static, now
+
+
 class BeamRunFigure:
     """Girder along the span (top), q1(t) and M(t) under the trolley (bottom), beam and three masses.
 
@@ -53,28 +67,10 @@ class BeamRunFigure:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8.5, loc="lower center", ncols=4, bbox_to_anchor=(0.5, 1.0), frameon=False)
 
-        ax = self.ax_q
-        (self.q_beam,) = ax.plot([], [], color=BEAM_COLOR, lw=2.0, label="beam, $N$ modes")
-        # the three masses on top, dashed: where they agree with the beam both stay visible
-        (self.q_three,) = ax.plot([], [], color=THREE_COLOR, lw=1.6, ls="--", label="three masses at $a$")
-        self.q_static = ax.axhline(0.0, color=STATIC_COLOR, ls=":", lw=1.0, label="static $q_{1st}$")
-        self.q_now = ax.axvline(0.0, color="0.3", lw=0.8)
-        ax.set_xlabel("Time $t$ [s]")
-        ax.set_ylabel("Deflection under\nthe trolley $q_1$ [mm]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8.5, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=2, frameon=False,
-                  borderaxespad=0.2)
-
-        ax = self.ax_m
-        (self.m_beam,) = ax.plot([], [], color=BEAM_COLOR, lw=2.0, label="beam, $N$ modes")
-        (self.m_three,) = ax.plot([], [], color=THREE_COLOR, lw=1.6, ls="--", label=r"three masses: $\psi(t)\,Pab/L$")
-        self.m_static = ax.axhline(0.0, color=STATIC_COLOR, ls=":", lw=1.0, label="static $Pab/L$")
-        self.m_now = ax.axvline(0.0, color="0.3", lw=0.8)
-        ax.set_xlabel("Time $t$ [s]")
-        ax.set_ylabel("Moment under\nthe trolley $M$ [kN m]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8.5, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=2, frameon=False,
-                  borderaxespad=0.2)
+        self.q_beam, self.q_three, self.q_static, self.q_now = _time_panel(
+            self.ax_q, "Deflection under\nthe trolley $q_1$ [mm]", "three masses at $a$", "static $q_{1st}$")
+        self.m_beam, self.m_three, self.m_static, self.m_now = _time_panel(
+            self.ax_m, "Moment under\nthe trolley $M$ [kN m]", r"three masses: $\psi(t)\,Pab/L$", "static $Pab/L$")
         self.title = self.ax_span.set_title("", fontsize=text_size(10), loc="left", pad=22)
 
     def show(self, beam, three, t_index):
