@@ -128,3 +128,52 @@ def test_the_benchmark_finds_the_notebooks(tmp_path):
 
     assert len(sorted(NOTEBOOKS.glob("[0-9][0-9]_*.ipynb"))) == 9
     assert notebooks(tmp_path) is None
+
+
+# -- the girder as a beam ---------------------------------------------------------------------------
+BEAM_KEYS = KEYS | {"girder", "modes", "trolley_a_over_L", "span_m", "q_mid_static_m", "q_mid_max_m", "psi_mid",
+                    "moment_static_N_m", "moment_max_N_m", "psi_moment", "frequencies_hz", "beam"}
+
+
+@pytest.mark.parametrize("case", ["lifting", "braking", "liftoff"])
+def test_simulate_beam_json_has_the_three_mass_keys_and_the_beams(capsys, table1, case):
+    from crane.physics.beam import BeamGirder
+
+    code, out, err = run(capsys, "simulate", case, "--girder", "beam", "--modes", "3", "--trolley", "0.3", "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    assert set(data) == BEAM_KEYS | ({"t_liftoff_s"} if case == "liftoff" else set())
+    assert data["modes"] == 3 and data["trolley_a_over_L"] == 0.3 and data["girder"] == "beam"
+    g = BeamGirder.from_params(table1, modes=3, a_over_L=0.3)
+    kwargs = {"liftoff": {"drive": "speed"}} if case == "liftoff" else {}
+    ref = solve(table1, case, variant="rope-loaded" if case == "liftoff" else "paper", girder=g, dt=None, **kwargs)
+    assert data["psi_moment"] == pytest.approx(ref.summary.psi_moment, rel=1e-12)
+    assert data["beam"]["dt"] == pytest.approx(ref.t[1])
+    assert len(data["frequencies_hz"]) >= 3 and all(f > 0 for f in data["frequencies_hz"])
+
+
+def test_simulate_beam_set_and_steel_damping(capsys):
+    code, out, err = run(capsys, "simulate", "lifting", "--girder", "beam", "--modes", "2", "--span", "10",
+                         "--set", "EI=4e7", "--set", "mu=60", "--set", "trolley_mass=40", "--damping", "steel", "--json")
+    assert code == 0, err
+    beam = json.loads(out)["beam"]
+    assert (beam["span"], beam["EI"], beam["mu"], beam["trolley_mass"]) == (10.0, 4e7, 60.0, 40.0)
+    assert beam["zeta"] == pytest.approx(0.05 / (2 * 3.141592653589793))
+
+
+@pytest.mark.parametrize("argv,message", [
+    (["--girder", "beam", "--modes", "0"], "modes (number of beam modes N) must be between 1 and 64, got 0"),
+    (["--girder", "beam", "--modes", "500"], "must be between 1 and 64, got 500"),
+    (["--girder", "beam", "--trolley", "1.0"], "a_over_L (trolley position a/L) must be between 0.01 and 0.99"),
+    (["--girder", "beam", "--trolley", "-0.2"], "a_over_L (trolley position a/L)"),
+    (["--girder", "beam", "--span", "500"], "span (span of the girder L) must be between 1 and 100 m, got 500 m"),
+    (["--girder", "beam", "--set", "EI=1e20"], "EI (bending stiffness of the girder EI) must be between"),
+    (["--girder", "beam", "--set", "EI=5e6", "--set", "EI=6e6"], "--set EI is given twice"),
+    (["--girder", "beam", "--damping", "steel", "--set", "zeta=0.1"], "give --damping or --set zeta"),
+    (["--modes", "4"], "--modes applies only to --girder beam"),
+    (["--set", "EI=5e6"], "--set EI applies only to --girder beam"),
+])
+def test_bad_beam_options_exit_2_with_one_line(capsys, argv, message):
+    code, out, err = run(capsys, "simulate", "lifting", *argv)
+    assert code == 2 and out == ""
+    assert message in err and len(err.strip().splitlines()) == 1, err
