@@ -3,7 +3,7 @@ from pathlib import Path
 import re
 
 from crane.params.errors import CraneInputError
-from crane.params.parameters import FIELDS
+from crane.params.parameters import BEAM_FIELDS, FIELDS
 
 
 def safe_path(path, *, overwrite=False, option="path"):
@@ -112,8 +112,9 @@ def header_value(value):
 
 def header_line(name, value):
     """``# name = value unit``: the unit of a parameter field from
-    :data:`crane.params.parameters.FIELDS` (none for other names)."""
-    unit = FIELDS[name][1] if name in FIELDS and not isinstance(value, str) else ""
+    :data:`crane.params.parameters.FIELDS` or of a beam's from ``BEAM_FIELDS`` (none for other names)."""
+    known = FIELDS.get(name) or BEAM_FIELDS.get(name)
+    unit = known[1] if known and not isinstance(value, str) else ""
     return f"# {name} = {header_value(value)}" + (f" {unit}" if unit else "")
 
 
