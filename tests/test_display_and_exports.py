@@ -74,7 +74,8 @@ def test_header_values_are_short_and_round_trip():
     assert HEADER_DIGITS == 13
     assert header_line("m2", 300.00000000000006) == "# m2 = 300.0 kg"
     assert header_line("variant", "paper") == "# variant = 'paper'"
-    assert header_line("zeta", 0.7) == "# zeta = 0.7"  # not a parameter field: no unit
+    assert header_line("rule", 0.7) == "# rule = 0.7"  # not a parameter field: no unit
+    assert header_line("zeta", 0.7) == "# zeta = 0.7 -" and header_line("EI", 5e6) == "# EI = 5000000.0 N m^2"  # a beam's
 
 
 def test_csv_header_of_a_table1_export_with_a_300_kg_load(table1, tmp_path):
