@@ -123,10 +123,11 @@ def test_standards_command(capsys):
 
 
 def test_the_benchmark_finds_the_notebooks(tmp_path):
-    """The notebook timing runs the repository's nine notebooks, and says None, not 0 s, without them."""
+    """The notebook timing runs the repository's notebooks (00 to 09 at least), and says None, not 0 s, without them."""
     from crane.cli.bench import NOTEBOOKS, notebooks
 
-    assert len(sorted(NOTEBOOKS.glob("[0-9][0-9]_*.ipynb"))) == 9
+    found = {p.name[:2] for p in NOTEBOOKS.glob("[0-9][0-9]_*.ipynb")}
+    assert {f"{k:02d}" for k in range(10)} <= found
     assert notebooks(tmp_path) is None
 
 
