@@ -102,8 +102,8 @@ class BeamRunFigure:
         self.ax_span.set_ylim(hi + pad, lo - pad)
 
         t = beam.t
-        # at most about 2000 points a curve: 2 or more a pixel column (the peaks are the solver's, not these)
-        every = slice(None, None, max(1, len(t) // 2000))
+        # at most about 1000 points a curve, more than one a pixel column (the peaks are the solver's, not these)
+        every = slice(None, None, max(1, len(t) // 1000))
         q1_three = three.q1 * MM
         self.q_beam.set_data(t[every], beam.q1[every] * MM)
         self.q_three.set_data(three.t, q1_three)
