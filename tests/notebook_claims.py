@@ -20,8 +20,8 @@ import numpy as np
 
 from crane.analysis import standards as st
 from crane.analysis import factor as fa
-from crane.analysis.damping import psi_versus_girder_damping, rope_damping_table
-from crane.analysis.forces import (brake_force_for_stop, drive_force_for_speed, drum_speed_at_T,
+from crane.analysis.damping import psi_step_estimate, psi_versus_girder_damping, rope_damping_table
+from crane.analysis.forces import (brake_force_for_stop, drive_force_for_speed, drive_parabola_continued, drum_speed_at_T,
                                    girder_equation_check)
 from crane.analysis.motion import (braking_height, girder_stress, ground_advice, ground_clearance, lifting_clearance,
                                    own_weight_offset, rk4_versus_exact)
@@ -29,7 +29,7 @@ from crane.analysis.stress import (SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER, SIG
                                    paper_stress_comparison)
 from crane.analysis.structure import (E_STEEL, ROPE_DIAMETER, SPAN_ASSUMED, frequency_matching_factor,
                                       girder_frequency, inferred_second_moment, mode_frequencies,
-                                      rope_modulus_table1, structure_parameters)
+                                      rope_modulus_table1, shape_mass_factor, structure_parameters)
 from crane.numerics.rk4_stability import max_amplification, stiffest_mode
 from crane.numerics.solvers import default_t_end, solve
 from crane.params.parameters import SLIDERS, CraneParameters
@@ -109,6 +109,21 @@ def value_at(result, row, t):
     return float(np.interp(t, result.t, result.x[row]))
 
 
+def load_rise_mm(t_end):
+    """How far the load rises [mm] from t = 0 to t_end at the start of lifting (down is q1 + q2 - q3, eq. 12)."""
+    r = run("lifting")
+    m = r.t <= t_end + 1e-12
+    down = (r.x[0] - r.x[0][0]) + r.x[1] - r.x[2]
+    return float(-down[m][-1]) * MM
+
+
+def girder_swing_mm(t_end):
+    """The girder's largest excursion beyond q1st [mm] between t = 0 and t_end at the start of lifting."""
+    r = run("lifting")
+    m = r.t <= t_end + 1e-12
+    return float(np.max(r.x[0][m]) - r.x[0][0]) * MM
+
+
 def zeta1(p=P):
     return float(formulas.damping_ratio(p.b1, p.m1, p.c1))
 
@@ -162,8 +177,9 @@ INPUTS = {}
 CLAIMS["00"] = [
     C("nb00-04", r"$\sigma_u$ is 3.07 % below it", lambda: 100 * (1 - SIGMA_LIFTING_PAPER / SIGMA_STANDARDS_PAPER)),
     C("nb00-04", "3.16 % above", lambda: 100 * (SIGMA_STANDARDS_PAPER / SIGMA_LIFTING_PAPER - 1)),
-    C("nb00-07", "(1.42 against", lambda: comparison()["ratio_model"]),
-    C("nb00-07", "against 1.33)", lambda: comparison()["ratio_paper"]),
+    C("nb00-07", "not: 1.42 against", lambda: comparison()["ratio_model"]),
+    C("nb00-07", "against 1.33, 7", lambda: comparison()["ratio_paper"]),
+    C("nb00-07", "7 % apart", lambda: 100 * (comparison()["ratio_model"] / comparison()["ratio_paper"] - 1)),
     C("nb00-08", r"factor is $\psi = 1.473$", lambda: lift().psi_girder),
     C("nb00-08", r"That gives $\psi \approx 1.04$", lambda: lift(variant="rope-loaded").psi_girder),
     C("nb00-14", r"9.81\ \mathrm{m/s^2} = 2452.5$ N", lambda: P.Q, value="2452.5"),
@@ -179,12 +195,18 @@ CLAIMS["00"] = [
     C("nb00-21", "= 47.5$ N", lambda: 2500 - P.Q),
     C("nb00-21", r"$\psi = 1.47$", lambda: lift().psi_girder),
     C("nb00-21", "And the 1.47 itself", lambda: lift().psi_girder),
+    C("nb00-21", "by 0.16 mm in the first", lambda: load_rise_mm(0.05)),
+    C("nb00-21", "girder swings 0.61 mm", lambda: girder_swing_mm(0.05)),
+    C("nb00-21", "of critical, 11 to 63 times", lambda: zeta1() / decay.damping_ratio_from_decrement(0.3), value="11"),
+    C("nb00-21", "11 to 63 times the typical", lambda: zeta1() / decay.damping_ratio_from_decrement(0.05), value="63"),
+    C("nb00-21", "be 17 times the load", lambda: P.m3_lifting / P.m2),
     C("nb00-22", "$Q = m_2 g = 2452.5$ N.", lambda: P.Q),
 ]
 INPUTS["00"] = [
     Input("nb00-12", "1 kN/cm = 10⁵ N/m", "a unit conversion"),
     Input("nb00-16", r"$2 m_1 \dot q_1 \dot q_2$ | $2 m_2 \dot q_1 \dot q_2$", "terms of eq. (13)"),
-    Input("nb00-21", "first 0.05 s", "the question's window"),
+    Input("nb00-21", "through the first 0.05 s", "the question's window"),
+    Input("nb00-21", "mm in the first 0.05 s", "the question's window"),
     Input("nb00-22", r"$m_1 = 0.493\,m_{nk}", "eq. (1)"),
     "2500 N",
 ]
@@ -209,22 +231,30 @@ CLAIMS["01"] = [
     C("nb01-10", "to 0.25)", lambda: zeta1(mass_set(m_kol=225.0))),
     C("nb01-10", r"$\psi$ rises from 1.473", lambda: mass_run().psi_girder),
     C("nb01-10", "about 1.59,", lambda: mass_run(m_kol=225.0).psi_girder),
-    C("nb01-10", "(0.041 s instead", lambda: mass_run(m_kol=225.0).t_q1_max_s),
-    C("nb01-10", "instead of 0.023 s)", lambda: mass_run().t_q1_max_s),
+    C("nb01-10", "(0.041 s instead of 0.023 s).", lambda: mass_run(m_kol=225.0).t_q1_max_s, value="0.041"),
+    C("nb01-10", "instead of 0.023 s).", lambda: mass_run().t_q1_max_s),
+    C("nb01-10", "rise (0.046 s instead", lambda: mass_run(m_kol=225.0, rule="delta").t_q1_max_s),
+    C("nb01-10", "instead of 0.023 s to the peak", lambda: mass_run().t_q1_max_s),
+    C("nb01-10", "By 0.0001:", lambda: mass_run().psi_girder - mass_run(m_kol=225.0, rule="delta").psi_girder),
     C("nb01-10", r"$\zeta$ stays at 0.50.", lambda: zeta1(mass_set(m_kol=225.0, rule="delta"))),
     C("nb01-10", r"$\psi = 1.4728$", lambda: mass_run(m_kol=225.0, rule="delta").psi_girder),
-    C("nb01-10", "against\n1.4729", lambda: mass_run().psi_girder),
+    C("nb01-10", "against 1.4729.", lambda: mass_run().psi_girder),
     C("nb01-10", "$m_1 = 73.9$ kg", lambda: mass_set(factor=17 / 35).m1),
     C("nb01-10", "$f_1 = 25.45$ Hz", lambda: f1(mass_set(factor=17 / 35))),
     C("nb01-10", "gives 76.1 kg", lambda: mass_set(factor=0.5).m1),
     C("nb01-10", "and 25.09 Hz", lambda: f1(mass_set(factor=0.5))),
     C("nb01-10", "gives 74.96 kg", lambda: mass_set(factor=frequency_matching_factor()).m1),
+    C("nb01-10", "75 kg to 0.05 %", value="0.05", compute=lambda: 100 * abs(mass_set(factor=frequency_matching_factor()).m1 / P.m1 - 1)),
     C("nb01-10", "less than 1 % in frequency",
       lambda: 100 * max(abs(f1(mass_set(factor=k)) / f1(P) - 1) for k in (17 / 35, 0.5, 48 / math.pi**4)), op="<"),
     C("nb01-10", "$m_1 = 793$ kg", lambda: mass_set(m_nk=1000.0, m_kol=300.0).m1),
     C("nb01-10", "$f_1 = 7.77$ Hz", lambda: f1(mass_set(m_nk=1000.0, m_kol=300.0))),
     C("nb01-10", r"$\zeta = 0.155$", lambda: zeta1(mass_set(m_nk=1000.0, m_kol=300.0))),
     C("nb01-10", r"$\psi \approx 1.66$", lambda: mass_run(m_nk=1000.0, m_kol=300.0).psi_girder),
+    C("nb01-10", r"$\zeta$ falls to 0.155 only", lambda: zeta1(mass_set(m_nk=1000.0, m_kol=300.0))),
+    C("nb01-10", "of 0.008–", lambda: decay.damping_ratio_from_decrement(0.05)),
+    C("nb01-10", "–0.05, assumed", lambda: decay.damping_ratio_from_decrement(0.3)),
+    C("nb01-10", "= 8/15 = 0.5333$", lambda: shape_mass_factor(lambda xi: 1 - (2 * xi - 1) ** 2)),
     C("nb01-11", r"$48/\pi^4 = 0.4928$", frequency_matching_factor),
 ]
 INPUTS["01"] = [
@@ -277,7 +307,8 @@ CLAIMS["02"] = [
 ]
 INPUTS["02"] = [
     "210 GPa", "5 m", "10 m", "1.0 m", "2.0 m", "8 mm", "2770 cm⁴",
-    Input("nb02-04", "(about 0.5 to 0.6)", "a rope's fill factor, assumed"),
+    Input("nb02-04", "(about 0.5 to 0.6, a typical value", "a rope's fill factor, assumed without a source"),
+    Input("nb02-04", "IPE 220 beam (220 mm deep)", "the name and depth of a rolled section"),
 ]
 
 # ==== 03 · Damping =============================================================================
@@ -304,6 +335,14 @@ def furthest(printed, values):
     return max(values, key=lambda v: abs(v - printed))
 
 
+def swing_back():
+    """(depth [fraction of x0], time [s]) of Table 1's girder's first swing past rest in its free decay."""
+    t = np.arange(0.0, 0.1, 1e-6)
+    x = decay.free_decay(t, P.m1, P.b1, P.c1, P.q1_static) / P.q1_static
+    i = int(np.argmin(x))
+    return float(-x[i]), float(t[i])
+
+
 def real_girders(f):
     """f(ψ) for the steel girders of notebook 03 (δ = 0.1 and 0.3): the one furthest from ``printed``."""
     return [f(psi_for_decrement(d)) for d in (0.1, 0.3)]
@@ -326,13 +365,24 @@ CLAIMS["03"] = [
     C("3aaeace2", "about 16 % too big", lambda: 100 * (1 / math.sqrt(1 - zeta1() ** 2) - 1)),
     C("3aaeace2", "Table 1's 0.504", zeta1),
     C("a9c09f3d", r"With $\zeta = 0.5$ the girder", zeta1),
+    C("a9c09f3d", "to −16 % of", lambda: 100 * swing_back()[0], value="16"),
+    C("a9c09f3d", "of $x_0$ at 0.023 s", lambda: swing_back()[1]),
+    C("a9c09f3d", "the same 16 % overshoot", lambda: 100 * (overshoot() - 1)),
     C("a9c09f3d", "is 1/39 of", lambda: math.exp(delta_decay()), value="39"),
-    C("a9c09f3d", "next 1/1500", lambda: math.exp(2 * delta_decay()), value="1500", tol=50),
+    C("a9c09f3d", "after it 1/1500", lambda: math.exp(2 * delta_decay()), value="1500", tol=50),
     C("a9c09f3d", "about 23 samples a period", lambda: 2 * math.pi / (math.sqrt(P.c1 / P.m1) * math.sqrt(1 - zeta1() ** 2)) / 2e-3),
     C("3279ab5a", r"Is $\zeta = 0.5$ plausible", zeta1),
     C("3279ab5a", r"is $\zeta \approx 0.008$", lambda: decay.damping_ratio_from_decrement(0.05)),
-    C("3279ab5a", r"–$0.05$: a range", lambda: decay.damping_ratio_from_decrement(0.3)),
+    C("3279ab5a", r"–$0.05$.", lambda: decay.damping_ratio_from_decrement(0.3)),
+    C("3279ab5a", "is 11 times the top", lambda: zeta1() / decay.damping_ratio_from_decrement(0.3)),
+    C("3279ab5a", "and 63 times its bottom", lambda: zeta1() / decay.damping_ratio_from_decrement(0.05)),
     C("3279ab5a", r"implies $\delta = 3.17$", lambda: DELTA_EQ4),
+    C("3279ab5a", r"shows $\delta = 3.67$ (§1)", delta_decay),
+    C("3279ab5a", "(the peak at 0.023 s", lambda: lift().t_q1_max_s),
+    C("3279ab5a", r"Table 1's girder $\delta = 3.67$ gives", delta_decay),
+    C("3279ab5a", r"$\psi \approx 1.473$, what", lambda: float(psi_step_estimate(P, [zeta1()])[0])),
+    C("3279ab5a", r"eq. (4)'s $\delta = 3.17$ put", lambda: DELTA_EQ4),
+    C("3279ab5a", "would give 1.491", lambda: 1 + P.F_din / P.Q * (1 + math.exp(-DELTA_EQ4 / 2))),
     C("e3fcabba", r"$\psi \approx 1.76$", lambda: psi_for_decrement(0.3)),
     C("e3fcabba", "–$1.80$ instead", lambda: psi_for_decrement(0.1)),
     C("e3fcabba", "instead of 1.473", lambda: lift().psi_girder),
@@ -355,20 +405,20 @@ CLAIMS["03"] = [
     C("18ba27d4", r"($\delta \approx 0.31$", lambda: delta_decay(0.05)),
     C("18ba27d4", "about +0.1 %", lambda: 100 * (1 / math.sqrt(1 - 0.05**2) - 1)),
     C("18ba27d4", r"= 1.0013$", lambda: 1 / math.sqrt(1 - 0.05**2)),
-    C("18ba27d4", r"Table 1's $\zeta = 0.5$ that", zeta1),
-    C("18ba27d4", "that it is 16 % off", lambda: 100 * (1 / math.sqrt(1 - zeta1() ** 2) - 1)),
-    C("18ba27d4", r"($\zeta \approx 0.008$", lambda: decay.damping_ratio_from_decrement(0.05)),
-    C("18ba27d4", "–$0.05$). A girder", lambda: decay.damping_ratio_from_decrement(0.3)),
-    C("18ba27d4", "$\\zeta = 0.5$ would stop", zeta1),
-    C("18ba27d4", r"3. Is $\zeta = 0.5$ plausible", zeta1),
-    C("18ba27d4", "from about 1.8 (real", lambda: furthest(1.8, real_girders(float))),
-    C("18ba27d4", "(real girders) to 1.473", lambda: lift().psi_girder),
-    C("18ba27d4", "about 20 % higher", lambda: furthest(20, real_girders(lambda x: 100 * (x / lift().psi_girder - 1))),
-      tol=2.5),
-    C("18ba27d4", "above it, 96–98 MPa", lambda: SIGMA_LIFTING_PAPER * MPA * psi_for_decrement(0.3) / lift().psi_girder,
+    C("18ba27d4", "is off by 0.11 % or less", lambda: 100 * (1 / math.sqrt(1 - decay.damping_ratio_from_decrement(0.3) ** 2) - 1)),
+    C("18ba27d4", r"for Table 1's $\zeta = 0.5$ it", zeta1),
+    C("18ba27d4", "it is 16 % off", lambda: 100 * (1 / math.sqrt(1 - zeta1() ** 2) - 1)),
+    C("18ba27d4", r"3. Set $\zeta = 0.02$", lambda: 0.02),
+    C("18ba27d4", r"$\delta = 0.126$ and", lambda: delta_decay(0.02)),
+    C("18ba27d4", "that is 5.5 periods", lambda: math.log(2) / delta_decay(0.02)),
+    C("18ba27d4", r"girder ($\delta = 3.67$) takes", delta_decay),
+    C("18ba27d4", "takes 0.19 of a period", lambda: math.log(2) / delta_decay()),
+    C("18ba27d4", "80.64 MPa × $\\psi$/1.473", lambda: lift().psi_girder, value="1.473"),
+    C("18ba27d4", "gives 96–98 MPa", lambda: SIGMA_LIFTING_PAPER * MPA * psi_for_decrement(0.3) / lift().psi_girder,
       value="96"),
-    C("18ba27d4", "–98 MPa against", lambda: SIGMA_LIFTING_PAPER * MPA * psi_for_decrement(0.1) / lift().psi_girder),
-    C("18ba27d4", "reading C, about 86 MPa", lambda: furthest(86, real_girders(reading_c_stress))),
+    C("18ba27d4", "–98 MPa, above", lambda: SIGMA_LIFTING_PAPER * MPA * psi_for_decrement(0.1) / lift().psi_girder),
+    C("18ba27d4", "MPa the paper's $\\sigma_u$ is 3 %", lambda: 100 * (1 - SIGMA_LIFTING_PAPER / SIGMA_STANDARDS_PAPER), value="3"),
+    C("18ba27d4", r"\psi$, about 86 MPa", lambda: furthest(86, real_girders(reading_c_stress))),
     C("18ba27d4", r"With $\zeta = 0.5$, how many", zeta1),
     C("18ba27d4", "is 2.6 % of", lambda: 100 * math.exp(-delta_decay())),
     C("18ba27d4", "the second 0.07 %", lambda: 100 * math.exp(-2 * delta_decay())),
@@ -376,7 +426,8 @@ CLAIMS["03"] = [
     C("18ba27d4", r"shows $\delta = 3.67$", delta_decay),
     C("18ba27d4", "not eq. (4)'s 3.17", lambda: DELTA_EQ4),
     C("18ba27d4", "is 16 % too big", lambda: 100 * (1 / math.sqrt(1 - zeta1() ** 2) - 1)),
-    C("18ba27d4", "is about 1.8, not", lambda: furthest(1.8, real_girders(float))),
+    C("18ba27d4", r"$\psi$ is 1.76–", lambda: psi_for_decrement(0.3)),
+    C("18ba27d4", "–1.80, not", lambda: psi_for_decrement(0.1)),
     C("18ba27d4", "not 1.473.", lambda: lift().psi_girder),
     C("18ba27d4", r"is $\zeta_2 = 0.1545$ (lifting)", lambda: rope_zeta("lifting")),
     C("18ba27d4", "and $0.1562$\n  (braking)", lambda: rope_zeta("braking")),
@@ -384,12 +435,15 @@ CLAIMS["03"] = [
 INPUTS["03"] = [
     Input("3aaeace2", "every 0.5 ms", "the explorer's sampling"),
     Input("a9c09f3d", "(2 ms,", "the sampling of the example"),
-    Input("3279ab5a", r"$\delta \approx 0.05$–$0.3$, that", "reported for steel crane bridges (literature)"),
-    Input("e3fcabba", r"($\delta = 0.1$–$0.3$;", "the range above"),
+    Input("3279ab5a", r"$\delta \approx 0.05$–$0.3$, that", "a typical range for steel girders, assumed without a source"),
+    Input("3279ab5a", "$T = 1.5$ s)", "Table 1's T"),
+    Input("e3fcabba", r"(the table's $\delta = 0.1$ and $0.3$;", "two values inside the range above"),
     Input("18ba27d4", r"Set $\zeta = 0.05$", "the question's setting"),
-    Input("18ba27d4", r"of order $\delta \approx 0.05$–$0.3$", "reported for steel crane bridges (literature)"),
+    Input("18ba27d4", r"(the table's $\delta = 0.1$ and $0.3$)", "two values inside the typical range"),
     Input("18ba27d4", "noise of 1 %", "the question's setting"),
-    Input("18ba27d4", r"have $\delta \approx 0.05$–$0.3$ (reported", "reported for steel crane bridges (literature)"),
+    Input("18ba27d4", r"periods. With $\zeta = 0.02$,", "the question's setting"),
+    Input("18ba27d4", r"assumes $\delta \approx 0.05$–$0.3$, a typical", "the typical range, assumed without a source"),
+    Input("18ba27d4", r"With $\delta = 0.1$–$0.3$ the", "two values inside the typical range"),
     "3 %",
 ]
 
@@ -413,19 +467,31 @@ def identity_diff_mm(variant):
 CLAIMS["04"] = [
     C("28db6e56", r"lifting factor is $\psi = 1.473$", lambda: lift().psi_girder),
     C("28db6e56", r"$S$: $\psi \approx 1.04$", lambda: lift(variant="rope-loaded").psi_girder),
-    C("f38e9585", "($10^{-15}$ mm", lambda: identity_diff_mm("paper"), value="10^{-15}", op="order"),
-    C("f38e9585", "i.e. $10^{-18}$ m)", lambda: identity_diff_mm("paper") / MM, value="10^{-18}", op="order"),
-    C("f38e9585", "by up to 0.6 mm", lambda: identity_diff_mm("rope-loaded")),
+    C("f38e9585", "by about $10^{-15}$ mm", lambda: identity_check("paper", P.l)["max_diff"] * MM, value="10^{-15}", op="order"),
+    C("f38e9585", "i.e. $10^{-18}$ m", lambda: identity_check("paper", P.l)["max_diff"], value="10^{-18}", op="order"),
+    C("f38e9585", "differs by 0.60 mm", lambda: identity_check("rope-loaded", P.l)["max_diff"] * MM),
     C("f38e9585", "stops at 5.83 s", lambda: brake().drum_stop_s),
+    C("a5ae2df5", "stays at $10^{-15}$ mm at every length", lambda: identity_diff_mm("paper"), value="10^{-15}", op="order"),
+    C("a5ae2df5", "goes from 0.590 mm", lambda: identity_check("rope-loaded", 0.25)["max_diff"] * MM),
+    C("a5ae2df5", "to 0.604 mm at 2 m", value="0.604", compute=lambda: identity_check("rope-loaded", 2.0)["max_diff"] * MM),
     C("a5ae2df5", "(about 1.04 against", lambda: lift(variant="rope-loaded").psi_girder),
     C("a5ae2df5", "against 1.47)", lambda: lift().psi_girder),
     C("a5ae2df5", r"to about $1.04\,m_2 g$", lambda: lift(variant="rope-loaded").psi_rope),
     C("a5ae2df5", "by about $10^{-15}$ mm", lambda: identity_diff_mm("paper"), value="10^{-15}", op="order"),
+    C("a5ae2df5", r"$J_d = 10\,464$ kg", lambda: P.drive_inertia, value=r"10\,464"),
+    C("a5ae2df5", "grows by 2.3 %", lambda: 100 * (P.varied(load=500.0).F_din / P.F_din - 1)),
+    C("a5ae2df5", "to 1.023 kN;", lambda: P.varied(load=500.0).F_din * KN),
+    C("a5ae2df5", "falls from 0.408", lambda: P.F_din / P.Q),
+    C("a5ae2df5", "to 0.209, so", lambda: P.varied(load=500.0).F_din / P.varied(load=500.0).Q),
+    C("a5ae2df5", r"$\psi$ falls from 1.473", lambda: lift().psi_girder),
+    C("a5ae2df5", "to 1.242 (notebook", lambda: lift(load=500.0).psi_girder),
     C("a5ae2df5", "to about $10^{-15}$ of the deflection", lambda: identity_diff_mm("paper") / (lift().q1_max_m * MM),
       value="10^{-15}", op="order"),
 ]
 INPUTS["04"] = [
     Input("a5ae2df5", "from 0.25 m to 2 m", "the slider's range"),
+    Input("a5ae2df5", "at 0.25 m to", "the slider's end"),
+    Input("a5ae2df5", "the load to 500 kg", "the question's setting"),
 ]
 
 # ==== 05 · Drive and brake forces ==============================================================
@@ -444,7 +510,8 @@ def stop_with_brake_force(F_k):
 
 CLAIMS["05"] = [
     C("608c257d", "$Q = m_2 g = 2452.5$ N", lambda: P.Q),
-    C("c9e19824", "excess is only 77.5 N", lambda: P.F_k - P.Q),
+    C("c9e19824", "excess is 77.5 N", lambda: P.F_k - P.Q),
+    C("c9e19824", "3.2 % of the weight", lambda: 100 * (P.F_k - P.Q) / P.Q),
     C("85f2a7cb", "for 10 714 kg", lambda: P.m2 + P.drive_inertia, value="10 714"),
     C("85f2a7cb", "accelerates 4400 kg", lambda: P.m2 + P.m3_lifting),
     C("85f2a7cb", "eq. (9) for 553.6 kg", lambda: P.m2 + P.brake_inertia),
@@ -465,8 +532,10 @@ CLAIMS["05"] = [
     C("06a81eeb", "in its 25 Hz mode", lambda: f1(P)),
     C("06a81eeb", "swings at 3.8 Hz", lambda: held_mode("girder")[0]),
     C("06a81eeb", r"($\zeta = 0.075$ in this mode)", lambda: held_mode("girder")[1]),
-    C("06a81eeb", "($F_{din} = 616$ N", lambda: drive_force_for_speed(P)),
-    C("06a81eeb", "$F_k = 2904.7$ N)", lambda: brake_force_for_stop(P)),
+    C("06a81eeb", "v/T = 308$ N", lambda: drive_force_for_speed(P.varied(T=3.0))),
+    C("06a81eeb", "rule gives 500 N", lambda: P.varied(T=3.0).F_din),
+    C("06a81eeb", "= 1675$ N", lambda: drive_parabola_continued(P, 2.0)),
+    C("06a81eeb", "N, 778 N less", lambda: P.Q - drive_parabola_continued(P, 2.0)),
     C("06a81eeb", "= 7143$ kg", lambda: 2 / 3 * (P.m2 + P.drive_inertia)),
     C("06a81eeb", "m_2 + J_k = 553.6$ kg", lambda: P.m2 + P.brake_inertia),
     C("06a81eeb", r"$J_d = 10\,464$ kg", lambda: P.drive_inertia, value=r"10\,464"),
@@ -482,6 +551,8 @@ INPUTS["05"] = [
     Input("608c257d", r"+ 1.1\,\frac{J_1 n_{em}}{9.55\,T}", "eq. (8)"),
     Input("608c257d", r"+ 1.1\,\frac{J_1 n_{em} i_m \eta_m}{9.55\,t_k}", "eq. (9)"),
     Input("85f2a7cb", r"\frac{1000\cdot 1.5}", "Table 1's F_din and T"),
+    Input("06a81eeb", "6. Set $T = 3$ s.", "the question's setting"),
+    Input("06a81eeb", "at $t = 2$ s with", "the question's time"),
 ]
 
 # ==== 06 · Lifting start =======================================================================
@@ -509,7 +580,10 @@ CLAIMS["06"] = [
     C("2a7f89ba", "= 158.7$ rad/s", lambda: math.sqrt(P.c1 / P.m1)),
     C("2a7f89ba", "rad/s (25.3 Hz)", lambda: f1(P)),
     C("2a7f89ba", r"\sqrt{c_1 m_1}) = 0.50$", zeta1),
-    C("2a7f89ba", r"$\psi \approx 1.8$).", lambda: furthest(1.8, real_girders(float))),
+    C("2a7f89ba", "damping, 11 to 63 times", lambda: zeta1() / decay.damping_ratio_from_decrement(0.3), value="11"),
+    C("2a7f89ba", "11 to 63 times the typical", lambda: zeta1() / decay.damping_ratio_from_decrement(0.05), value="63"),
+    C("2a7f89ba", r"$\psi = 1.76$–", lambda: psi_for_decrement(0.3)),
+    C("2a7f89ba", r"–$1.80$).", lambda: psi_for_decrement(0.1)),
     C("2a7f89ba", r"$\pi/\omega_d = 0.023$ s", lambda: fa.lifting_step_estimate(P)["t_peak_s"]),
     C("2a7f89ba", r"\sqrt{1-\zeta^2}} = 1.16$.", overshoot),
     C("2a7f89ba", "only $(0.023/1.5)^2$", lambda: fa.lifting_step_estimate(P)["t_peak_s"], value="0.023"),
@@ -543,22 +617,28 @@ CLAIMS["06"] = [
     C("dd7c9bd4", "   2.548 kN", lambda: lift(rope_length=2.0).rope_force_max_N * KN),
     C("dd7c9bd4", "start 6.5 mm below", lambda: -floor(rope_length=2.0)["start_m"] * MM),
     C("dd7c9bd4", "Up to 1.95 m the load", lambda: floor(rope_length=2.0)["rope_advice_m"]),
-    C("dd7c9bd4", "factor, about 1.04", lambda: lift(variant="rope-loaded", rope_length=0.5).psi_girder),
-    C("dd7c9bd4", "(1.345 mm at", lambda: lift(variant="rope-loaded", rope_length=0.5).q1_max_m * MM),
-    C("dd7c9bd4", "   1.349 mm at", lambda: lift(variant="rope-loaded", rope_length=2.0).q1_max_m * MM),
+    C("dd7c9bd4", "factor: about 1.04", lambda: lift(variant="rope-loaded", rope_length=0.5).psi_girder),
+    C("dd7c9bd4", "instead of 1.473 (1.345", lambda: lift().psi_girder, value="1.473"),
+    C("dd7c9bd4", "(1.345 mm", lambda: lift(variant="rope-loaded", rope_length=0.5).q1_max_m * MM),
+    C("dd7c9bd4", "1.349 mm at 2.0 m", lambda: lift(variant="rope-loaded", rope_length=2.0).q1_max_m * MM, value="1.349"),
+    C("dd7c9bd4", "by 0.004 mm over", lambda: (lift(variant="rope-loaded", rope_length=2.0).q1_max_m
+                                              - lift(variant="rope-loaded", rope_length=0.5).q1_max_m) * MM),
     C("dd7c9bd4", "$q_{1st} = 2.595$ mm", lambda: P.varied(load=500.0).q1_static * MM),
-    C("dd7c9bd4", "(1.023 kN,", lambda: P.varied(load=500.0).F_din * KN),
+    C("dd7c9bd4", "grows by 2.3 % only", lambda: 100 * (P.varied(load=500.0).F_din / P.F_din - 1)),
+    C("dd7c9bd4", "(1.023 kN:", lambda: P.varied(load=500.0).F_din * KN),
+    C("dd7c9bd4", r"$J_d = 10\,464$ kg is", lambda: P.drive_inertia, value=r"10\,464"),
+    C("dd7c9bd4", "is 42 times the load", lambda: P.drive_inertia / P.m2),
     C("dd7c9bd4", "falls to 1.242", lambda: lift(load=500.0).psi_girder),
     C("dd7c9bd4", "rises to 3.223 mm", lambda: lift(load=500.0).q1_max_m * MM),
     C("dd7c9bd4", "σ ≈ 136 MPa", lambda: girder_stress(lift(load=500.0).q1_max_m) * MPA),
     C("dd7c9bd4", r"($\psi = 1.946$ in both", lambda: furthest(1.946, [lift(T=0.75).psi_girder, lift(speed=0.28).psi_girder])),
-    C("dd7c9bd4", "up to $h = 16.5$ ms", lambda: stiffest()["h_limit"] * 1e3),
-    C("dd7c9bd4", r"($h\,\omega_{max} = 2.62$)", lambda: stiffest()["h_limit"] * stiffest()["omega_max"]),
     C("dd7c9bd4", "($|R| = 1.10$)", lambda: max_amplification(CraneModel(P, "lifting"), 0.017)),
     C("dd7c9bd4", r"$h\,\omega_{max} = 2.70 <", lambda: 0.017 * stiffest()["omega_max"]),
     C("dd7c9bd4", "< 2.785$", lambda: stiffest()["h_real_axis"] * stiffest()["omega_max"]),
     C("dd7c9bd4", r"about $2\times10^{-6}$ mm", lambda: rk4_error(1e-3) * MM / 1e-6, value="2"),
-    C("dd7c9bd4", "at 0.5 ms 16 times less", lambda: rk4_error(1e-3) / rk4_error(5e-4), value="16"),
+    C("dd7c9bd4", "0.5 ms 16 times less", lambda: rk4_error(1e-3) / rk4_error(5e-4), value="16"),
+    C("dd7c9bd4", "error is $10^{-6}$ of the 1.911", lambda: rk4_error(1e-3) / lift().q1_max_m, value="10^{-6}", op="order"),
+    C("dd7c9bd4", "of the 1.911 mm peak", lambda: lift().q1_max_m * MM),
     C("9e8a9c6c", "on a 25 Hz oscillator", lambda: f1(P)),
     C("9e8a9c6c", r"$\zeta = 0.5$, which", zeta1),
     C("9e8a9c6c", "once, at 0.023 s", lambda: lift().t_q1_max_s),
@@ -593,6 +673,21 @@ def ringdown_shift_um(length):
     return float(np.max(np.abs(run("braking").x[0] - run("braking", rope_length=length).x[0]))) * 1e6
 
 
+def rope_grid():
+    """The rope slider's values other than Table 1's."""
+    spec = SLIDERS["rope_length"]
+    n = round((spec.max - spec.min) / spec.step)
+    return [v for v in (round(spec.min + k * spec.step, 10) for k in range(n + 1)) if abs(v - P.l) > 1e-9]
+
+
+def drum_balance_velocity(after=0.0):
+    """max |q̇1 + m2 q̇2/(m2 + m3)| [m/s] while the brake slips, from ``after`` seconds on (the drum-stop balance)."""
+    r = run("braking")
+    m = (r.t < r.summary.drum_stop_s) & (r.t >= after)
+    w = r.x[3] + P.m2 * r.x[4] / (P.m2 + P.m3_braking)
+    return float(np.max(np.abs(w[m])))
+
+
 def first_below_floor(name):
     """The first value of a slider, up from Table 1's on its grid, that takes the load below Table 1's floor."""
     spec = SLIDERS[name]
@@ -610,7 +705,11 @@ OFFSET = lambda: own_weight_offset(comparison()["q1_max_lifting_m"], comparison(
 CLAIMS["07"] = [
     C("aa422f4e", r"about $5.8\,t_k$", lambda: brake().drum_stop_s / P.t_k),
     C("e2ae3b6d", "against\n$m_2 g = 2.4525$ kN", lambda: P.Q * KN),
-    C("e2ae3b6d", "only **77.5 N**", lambda: P.F_k - P.Q),
+    C("e2ae3b6d", "so **77.5 N**", lambda: P.F_k - P.Q),
+    C("e2ae3b6d", "N**, 3.2 % of the weight", lambda: 100 * (P.F_k - P.Q) / P.Q),
+    C("e2ae3b6d", "at most 0.0036 m/s", lambda: drum_balance_velocity()),
+    C("e2ae3b6d", "m/s, 2.5 % of $v$", lambda: 100 * drum_balance_velocity() / P.v_diz),
+    C("e2ae3b6d", "below $10^{-4}$ m/s after", lambda: drum_balance_velocity(0.1), op="<", value="10^{-4}"),
     C("e2ae3b6d", r"= 1 + 0.0316 \times", lambda: (P.F_k - P.Q) / P.Q),
     C("e2ae3b6d", r"\times 1.16 = 1.037", overshoot, value="1.16"),
     C("e2ae3b6d", "= 1.037,", lambda: brake().psi_girder),
@@ -627,6 +726,7 @@ CLAIMS["07"] = [
     C("bcba7558", "to 3.8 Hz:", lambda: held_mode("girder")[0]),
     C("bcba7558", "from 8.28 Hz", lambda: modes(P, "braking")["rope"]),
     C("bcba7558", "to 8.37 Hz.", lambda: held_mode("rope")[0]),
+    C("bcba7558", "moves by 1 %, from", lambda: 100 * (held_mode("rope")[0] / modes(P, "braking")["rope"] - 1)),
     C("bcba7558", "0.41 m with Table 1", lambda: on_floor(2.0)[0]["sink_m"]),
     C("bcba7558", "leaves 0.49 m under", lambda: on_floor(2.0)[0]["start_m"]),
     C("bcba7558", "not from $t_k = 1.25$ s", lambda: first_below_floor("t_k")),
@@ -679,8 +779,13 @@ CLAIMS["07"] = [
     C("7fe0e11c", "it ends 11.18 m", lambda: on_floor(speed=0.28)[0]["lowest_m"]),
     C("7fe0e11c", "stays at 5.835 s", lambda: brake(rope_length=0.5).drum_stop_s),
     C("7fe0e11c", "rope of 1.6 m or more", lambda: first_below_floor("rope_length")),
-    C("7fe0e11c", "moves by 1–2 μm", lambda: min(ringdown_shift_um(l) for l in (0.25, 0.5, 2.0)), value="1"),
-    C("7fe0e11c", "–2 μm:", lambda: max(ringdown_shift_um(l) for l in (0.25, 0.5, 2.0))),
+    C("7fe0e11c", "at most 1.85 μm over", lambda: max(ringdown_shift_um(l) for l in rope_grid())),
+    C("7fe0e11c", "μm over the rope slider's\n   range (at 0.25 m", lambda: max(rope_grid(), key=ringdown_shift_um), value="0.25"),
+    C("7fe0e11c", "0.96 μm at 2.0 m", lambda: ringdown_shift_um(2.0), value="0.96"),
+    C("7fe0e11c", "under 0.5 μm within", lambda: max(ringdown_shift_um(l) for l in rope_grid() if abs(l - P.l) <= 0.25 + 1e-9),
+      op="<"),
+    C("7fe0e11c", "by 0.0005 over", lambda: brake(variant="rope-loaded", rope_length=2.0).psi_girder
+      - brake(variant="rope-loaded", rope_length=0.25).psi_girder),
     C("7fe0e11c", r"$\psi \approx 1.004$", lambda: brake(variant="rope-loaded").psi_girder),
     C("7fe0e11c", "becomes 5.018 kN", lambda: P.varied(load=500.0).F_k * KN),
     C("7fe0e11c", "stops at 4.33 s", lambda: brake(load=500.0).drum_stop_s),
@@ -692,7 +797,9 @@ CLAIMS["07"] = [
     C("7fe0e11c", "about 12.6 MPa", lambda: OFFSET()[0] * MPA),
     C("7fe0e11c", "(with 35.6 MPa per mm", lambda: OFFSET()[1] * MPA / MM),
     C("7fe0e11c", "ratio, 1.421, is", lambda: comparison()["ratio_model"]),
-    C("7fe0e11c", "paper's 1.333.", lambda: comparison()["ratio_paper"]),
+    C("7fe0e11c", "paper's 1.333, and", lambda: comparison()["ratio_paper"]),
+    C("7fe0e11c", "stays 37 % higher", lambda: 100 * (lift().q1_max_m / brake(t_k=0.5).q1_max_m - 1)),
+    C("7fe0e11c", "155 N here", lambda: P.varied(t_k=0.5).F_k - P.Q),
     C("c6b6669b", "= 77.5$ N gives", lambda: P.F_k - P.Q),
     C("c6b6669b", r"gives $\psi = 1.037$", lambda: brake().psi_girder),
     C("c6b6669b", "at 0.023 s (the", lambda: brake().t_q1_max_s),
@@ -703,6 +810,7 @@ CLAIMS["07"] = [
     C("c6b6669b", "at 3.8 Hz instead", lambda: held_mode("girder")[0]),
     C("c6b6669b", "instead of\n  25.3 Hz", lambda: modes(P, "braking")["girder"]),
     C("c6b6669b", "(8.28 Hz to", lambda: modes(P, "braking")["rope"]),
+    C("c6b6669b", "moves by 1 % (8.28", value="1", compute=lambda: 100 * (held_mode("rope")[0] / modes(P, "braking")["rope"] - 1)),
     C("c6b6669b", "to 8.37 Hz)", lambda: held_mode("rope")[0]),
     C("c6b6669b", "peaks is 1.421", lambda: comparison()["ratio_model"]),
     C("c6b6669b", "paper's 1.333,", lambda: comparison()["ratio_paper"]),
@@ -713,8 +821,10 @@ CLAIMS["07"] = [
     C("c6b6669b", "$H = 13.5$ m, and", lambda: braking_height(P)),
 ]
 INPUTS["07"] = [
-    "2 s", "0.5 s", "0.28 m/s", "500 kg", "0.25 s", "5 s", "0.5 m/s", "25 kg", "2 m", "13.5 m",
+    "2 s", "0.5 s", "0.28 m/s", "500 kg", "0.25 s", "5 s", "0.5 m/s", "25 kg", "2 m", "2.0 m", "13.5 m",
     Input("7fe0e11c", "(500 + 2980)", "the question's load and Table 1's m3"),
+    Input("e2ae3b6d", "m/s after 0.1 s)", "the time from which the bound is given"),
+    Input("7fe0e11c", "within 0.25 m of Table 1's 1.5 m", "the window around Table 1's rope length"),
 ]
 
 # ==== 08 · Dynamic factor ======================================================================
@@ -781,13 +891,17 @@ CLAIMS["08"] = [
     C("e8cc50b0", r"= 1.714 \quad", lambda: rope_factor_rigid_girder(P)),
     C("e8cc50b0", r"\sqrt{c_{ue} m_2}) = 0.150$", lambda: formulas.damping_ratio(P.b2, P.m2, P.c_ue)),
     C("e8cc50b0", "= 1.575 .", lambda: fa.rope_factor_rigid_girder_damped(P)),
-    C("c772147f", "factor (1.473)", lambda: lift().psi_girder),
-    C("c772147f", "factor (1.038)", lambda: lift().psi_rope),
-    C("c772147f", "anything (1.037)", lambda: brake().psi_girder),
-    C("c772147f", "rope): 1.526", lambda: liftoff().psi_girder),
-    C("c772147f", "1.526 / 1.506", lambda: liftoff().psi_rope, value="1.506"),
-    C("c772147f", "  1.281 /", lambda: liftoff("force").psi_girder),
-    C("c772147f", "/ 1.271 with", lambda: liftoff("force").psi_rope),
+    C("c772147f", "factor of 1.473", lambda: lift().psi_girder),
+    C("c772147f", "factor of 1.038", lambda: lift().psi_rope),
+    C("c772147f", "rises 3.8 % above", lambda: 100 * (lift().psi_rope - 1)),
+    C("c772147f", "adds 3.7 % to", lambda: 100 * (brake().psi_girder - 1)),
+    C("c772147f", "deflection (1.037)", lambda: brake().psi_girder),
+    C("c772147f", "and 0.4 % to", lambda: 100 * (brake().psi_rope - 1)),
+    C("c772147f", "rope force (1.004)", lambda: brake().psi_rope),
+    C("c772147f", "$\\psi$ = 1.526 and", lambda: liftoff().psi_girder),
+    C("c772147f", "$\\psi_{rope}$ = 1.506\n", lambda: liftoff().psi_rope),
+    C("c772147f", ", 1.281 and", lambda: liftoff("force").psi_girder),
+    C("c772147f", "and 1.271 with", lambda: liftoff("force").psi_rope),
     C("c772147f", "after 31.2 ms", lambda: liftoff().t_liftoff_s * 1e3),
     C("c772147f", "or 116 ms", lambda: liftoff("force").t_liftoff_s * 1e3),
     C("c772147f", "form's 1.714 (◆)", lambda: rope_factor_rigid_girder(P)),
@@ -811,18 +925,16 @@ CLAIMS["08"] = [
     C("a8ab09f0", "… 1.4, $b$", lambda: code_row(DIN, "H4").intercept),
     C("a8ab09f0", "= 0.0022 …", lambda: code_row(DIN, "H1").slope),
     C("a8ab09f0", "… 0.0088 min/m", lambda: code_row(DIN, "H4").slope),
+    C("a8ab09f0", r"HC4 for $\delta < 0.15$ m", lambda: code_row(EN, "HC4").deflection_max_m),
+    C("a8ab09f0", "HC3 up to 0.3 m", lambda: code_row(EN, "HC3").deflection_max_m),
+    C("a8ab09f0", "HC2 up to 0.8 m", lambda: code_row(EN, "HC2").deflection_max_m),
     C("a8ab09f0", "from 0.42 m/s", lambda: math.ceil(slack_speed() * 100) / 100),
     C("a8ab09f0", "(0.4196 m/s, from", slack_speed),
     C("a8ab09f0", "ends at 0.41 m/s", lambda: math.floor(slack_speed() * 100) / 100),
     C("a8ab09f0", "= 0.654 m/s the", lambda: fa.liftoff_jerk_speed(P)),
-    C("c4320d35", "rises at 3.6 s/m, five", lambda: slope("model: lift-off, speed drive")),
+    C("c4320d35", "rises at 3.6 s/m, 5.3", value="3.6", compute=lambda: slope("model: lift-off, speed drive")),
+    C("c4320d35", "5.3 times EN's", lambda: slope("model: lift-off, speed drive") / code_row(EN, "HC4").slope),
     C("c4320d35", "(HC4, 0.68 s/m)", lambda: code_row(EN, "HC4").slope),
-    C("c4320d35", "= 5.22 mm, so", lambda: fa.characteristic_deflection(P) * MM),
-    C("c4320d35", "slope is 4.42 s/m", lambda: slope("undamped lift-off, rope and girder")),
-    C("c4320d35", "rises at 3.6. EN", lambda: slope("model: lift-off, speed drive")),
-    C("c4320d35", r"$\delta < 0.15$ m into", lambda: code_row(EN, "HC4").deflection_max_m),
-    C("c4320d35", "gives 0.82 s/m", lambda: fa.undamped_liftoff_slope(code_row(EN, "HC4").deflection_max_m)),
-    C("c4320d35", "HC4's 0.68.", lambda: code_row(EN, "HC4").slope),
     C("c4320d35", "rises at 0.53 s/m", lambda: slope("model: lift-off, force drive")),
     C("66e9ebe3", "is 3.07 % below", lambda: 100 * numbers()["margin"]),
     C("66e9ebe3", "83.19/1.15 = 72.34$ MPa", lambda: numbers()["sigma_static_implied"] * MPA, value="72.34"),
@@ -838,12 +950,15 @@ CLAIMS["08"] = [
     C("45ae6f5f", "gives 1.473 for the paper's", lambda: lift().psi_girder),
     C("45ae6f5f", r"$\zeta = 0.5$.", zeta1),
     C("45ae6f5f", "reading gives 1.04,", lambda: lift(variant="rope-loaded").psi_girder),
+    C("45ae6f5f", "damping, 11 to 63 times", lambda: zeta1() / decay.damping_ratio_from_decrement(0.3), value="11"),
+    C("45ae6f5f", "11 to 63 times the typical", lambda: zeta1() / decay.damping_ratio_from_decrement(0.05), value="63"),
     C("45ae6f5f", r"be 1.76–1.80", lambda: psi_for_decrement(0.3), value="1.76"),
-    C("45ae6f5f", r"1.76–1.80, notebook", lambda: psi_for_decrement(0.1), value="1.80"),
-    C("45ae6f5f", "gives 1.506 / 1.526", lambda: liftoff().psi_rope, value="1.506"),
-    C("45ae6f5f", "1.506 / 1.526 (speed", lambda: liftoff().psi_girder, value="1.526"),
-    C("45ae6f5f", "or 1.271 / 1.281", lambda: liftoff("force").psi_rope, value="1.271"),
-    C("45ae6f5f", "1.271 / 1.281 (force", lambda: liftoff("force").psi_girder, value="1.281"),
+    C("45ae6f5f", r"1.76–1.80). For", lambda: psi_for_decrement(0.1), value="1.80"),
+    C("45ae6f5f", "$\\psi_{rope}$ = 1.506 and", lambda: liftoff().psi_rope),
+    C("45ae6f5f", "$\\psi$ = 1.526 (speed", lambda: liftoff().psi_girder),
+    C("45ae6f5f", "or 1.271 and", lambda: liftoff("force").psi_rope),
+    C("45ae6f5f", "and 1.281 (force", lambda: liftoff("force").psi_girder),
+    C("45ae6f5f", "MPa, 22 % below", lambda: 100 * (1 - numbers()["sigma_theta_model"] / SIGMA_LIFTING_PAPER)),
     C("45ae6f5f", "(54.75 MPa on", lambda: numbers()["sigma_static_model"] * MPA),
     C("45ae6f5f", "is 62.96 MPa", lambda: numbers()["sigma_theta_model"] * MPA),
     C("45ae6f5f", ": 1.333 in the paper", lambda: numbers()["ratio_paper"]),
@@ -853,13 +968,11 @@ CLAIMS["08"] = [
     C("45ae6f5f", "fit if 54.79 of",
       lambda: (numbers()["sigma_static_implied"] - numbers()["excess_reading_c"] / (numbers()["psi_lifting"] - 1)) * MPA),
     C("45ae6f5f", "of the 72.34 MPa", lambda: numbers()["sigma_static_implied"] * MPA),
-    C("45ae6f5f", "refutes the 3.07 %", lambda: 100 * numbers()["margin"]),
     C("83893301", "(below 0.25 m/s)",
       lambda: (code_row(FEM, "bridge").factor_min - code_row(FEM, "bridge").intercept) / code_row(FEM, "bridge").slope),
     C("83893301", "HLF of 0.15", lambda: code_row(CMAA, "A-F").factor_min - 1),
     C("83893301", "(below 0.152 m/s)",
       lambda: (code_row(CMAA, "A-F").factor_min - 1) / code_row(CMAA, "A-F").slope * st.M_S_PER_FT_MIN),
-    C("83893301", "reaches 1.148 at", lambda: codes_at(0.14)["EN 13001-2 HC2"]),
     C("83893301", "(5.22 mm)", lambda: fa.characteristic_deflection(P) * MM),
     C("83893301", "gives 1.295 at", lambda: codes_at(0.14)["EN 13001-2 HC4"]),
     C("0811f359", r"$\psi$ = 2.013", lambda: lift(speed=0.3).psi_girder),
@@ -870,7 +983,20 @@ CLAIMS["08"] = [
     C("0811f359", "give 1.101 (EN HC1)", lambda: min(codes_at(0.3).values())),
     C("0811f359", "to 1.558 (DIN H4)", lambda: max(codes_at(0.3).values())),
     C("0811f359", "HC4 gives\n   1.404", lambda: codes_at(0.3)["EN 13001-2 HC4"]),
-    C("0811f359", "$\\delta$ = 5.22 mm (a 250 kg", lambda: fa.characteristic_deflection(P) * MM, value="5.22"),
+    C("0811f359", "=\n   5.22 mm under", lambda: fa.characteristic_deflection(P) * MM, value="5.22"),
+    C("0811f359", "29 times Table 1's deflection", value="29", compute=lambda: code_row(EN, "HC4").deflection_max_m / fa.characteristic_deflection(P)),
+    C("0811f359", "2.090 is above every", lambda: liftoff(speed=0.3).psi_rope),
+    C("0811f359", "after 1.17 s", lambda: brake(t_k=0.2, speed=0.36).drum_stop_s),
+    C("0811f359", r"($5.83\,t_k$, notebook 07)", lambda: brake(t_k=0.2, speed=0.36).drum_stop_s / 0.2),
+    C("0811f359", "at 2.6 times its speed", lambda: 0.36 / P.v_diz),
+    C("0811f359", r"HC2: $1.10 + 0.34", lambda: code_row(EN, "HC2").intercept, value="1.10"),
+    C("0811f359", r"0.34 \times 0.14 = 1.148$", lambda: code_row(EN, "HC2").slope, value="0.34"),
+    C("0811f359", "0.14 = 1.148$", lambda: codes_at(0.14)["EN 13001-2 HC2"], value="1.148"),
+    C("0811f359", r"$0.3 \le \delta", lambda: code_row(EN, "HC2").deflection_min_m),
+    C("0811f359", r"\delta < 0.8$ m", lambda: code_row(EN, "HC2").deflection_max_m),
+    C("0811f359", "m, 57 to", lambda: code_row(EN, "HC2").deflection_min_m / fa.characteristic_deflection(P)),
+    C("0811f359", "to 153 times", lambda: code_row(EN, "HC2").deflection_max_m / fa.characteristic_deflection(P)),
+    C("0811f359", "Table 1's 5.22 mm.", lambda: fa.characteristic_deflection(P) * MM),
     C("0811f359", "that is 4.42 s/m", lambda: slope("undamped lift-off, rope and girder")),
     C("0811f359", "rises at 3.6 s/m. The", lambda: slope("model: lift-off, speed drive")),
     C("0811f359", "slopes (0.13–", lambda: min(v for k, v in slopes().items() if not k.startswith(("model", "undamped")))),
@@ -907,10 +1033,13 @@ CLAIMS["08"] = [
     C("033dcb9e", r"$\psi$ = 1.473 and", lambda: lift().psi_girder),
     C("033dcb9e", "rope's 1.038;", lambda: lift().psi_rope),
     C("033dcb9e", "braking 1.037;", lambda: brake().psi_girder),
-    C("033dcb9e", "case, 1.526 /", lambda: liftoff().psi_girder),
-    C("033dcb9e", "/ 1.506 (speed", lambda: liftoff().psi_rope),
-    C("033dcb9e", "and 1.281 /", lambda: liftoff("force").psi_girder),
-    C("033dcb9e", "/ 1.271\n", lambda: liftoff("force").psi_rope),
+    C("033dcb9e", "girder 1.526 /", lambda: liftoff().psi_girder),
+    C("033dcb9e", "rope 1.506 (speed", lambda: liftoff().psi_rope),
+    C("033dcb9e", "girder 1.281 /", lambda: liftoff("force").psi_girder),
+    C("033dcb9e", "rope 1.271\n", lambda: liftoff("force").psi_rope),
+    C("033dcb9e", "5.3 times as fast", lambda: slope("model: lift-off, speed drive") / code_row(EN, "HC4").slope),
+    C("033dcb9e", "deflects only 5.22 mm", lambda: fa.characteristic_deflection(P) * MM),
+    C("033dcb9e", "up to 0.15 m)", lambda: code_row(EN, "HC4").deflection_max_m),
     C("033dcb9e", "give 1.07–", lambda: min(codes_at(0.14).values())),
     C("033dcb9e", "–1.47 at", lambda: max(codes_at(0.14).values())),
     C("033dcb9e", "($\\delta$ = 5.22 mm)", lambda: fa.characteristic_deflection(P) * MM),
@@ -927,7 +1056,8 @@ INPUTS["08"] = [
     "1.001", "0.30 m/s", "0.50 m/s", "1.00 m/s", "0.2 s", "0.36 m/s", "2.0 m", "1.0 m", "0.5 m", "1.5 s",
     "0.01 m/s",
     Input("e164bac3", "between 0.02 and 0.4 m/s", "the fit range of curve_slopes"),
-    Input("c4320d35", r"at $\delta = 0.15$ m the same", "HC4's limit (claimed before)"),
+    Input("033dcb9e", r"with $\delta$ = 0.1–0.3, inside", "two values inside notebook 03's typical steel range"),
+    Input("0811f359", "at 0.36 m/s:", "the map's point"),
     Input("0811f359", "a solve at 4.73 s", "the time just computed"),
     Input("45ae6f5f", r"(with $\delta = 0.1$–$0.3$", "the steel girders of notebook 03"),
     Input("0811f359", "to $m_2$ = 250 kg", "Table 1's load"),

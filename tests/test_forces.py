@@ -230,3 +230,18 @@ def test_forces_explorer(table1):
     case, values, params, frame = ex.describe()
     assert case == "forces" and values["T"] == (0.75, "s")
     assert json.dumps(params) and "lifting_q1_m" in frame.columns and "braking_q3_dot_m_s" in frame.columns
+
+
+def test_drive_parabola_continued_falls_below_the_weight_after_T():
+    """Eq. (5) continued: equal to the held force up to T, Q − 3 F_din at 2T, below Q after T."""
+    from crane.analysis.forces import drive_parabola_continued
+    from crane.params.errors import CraneInputError
+    from crane.params.parameters import CraneParameters
+    from crane.physics.formulas import drive_force
+    p = CraneParameters.from_table1()
+    t = np.linspace(0.0, p.T, 7)
+    assert np.allclose(drive_parabola_continued(p, t), drive_force(t, p.Q, p.F_din, p.T), rtol=0, atol=1e-9)
+    assert abs(drive_parabola_continued(p, 2 * p.T) - (p.Q - 3 * p.F_din)) < 1e-9
+    assert np.all(drive_parabola_continued(p, np.linspace(1.01 * p.T, 3 * p.T, 20)) < p.Q)
+    with pytest.raises(CraneInputError, match="t must be"):
+        drive_parabola_continued(p, -1.0)

@@ -34,6 +34,19 @@ def test_shape_factors_are_the_squared_shape_integrals():
     assert made and a.get_xlabel().endswith("[-]") and b.get_ylabel().startswith(r"$\varphi^2$")
 
 
+def test_shape_mass_factor_of_any_shape():
+    """Equal kinetic energy for a given shape: the static shape's 17/35, the sine's 1/2, a parabola's 8/15."""
+    half = lambda xi: np.minimum(xi, 1 - xi)  # noqa: E731
+    assert abs(X.shape_mass_factor(lambda xi: 3 * half(xi) - 4 * half(xi) ** 3) - 17 / 35) < 1e-9
+    assert abs(X.shape_mass_factor(lambda xi: np.sin(np.pi * xi)) - 0.5) < 1e-9
+    assert abs(X.shape_mass_factor(lambda xi: 1 - (2 * xi - 1) ** 2) - 8 / 15) < 1e-12
+    from crane.params.errors import CraneInputError
+    with pytest.raises(CraneInputError, match="1 at midspan"):
+        X.shape_mass_factor(lambda xi: 2 * np.sin(np.pi * xi))
+    with pytest.raises(CraneInputError, match="odd whole number"):
+        X.shape_mass_factor(np.sin, n=100)
+
+
 @pytest.mark.parametrize("case", ["lifting", "braking"])
 @pytest.mark.parametrize("scale", [(1, 1, 1, 1), (3.0, 0.4, 2.0, 0.2), (0.1, 5.0, 0.3, 10.0)])
 def test_closed_form_frequencies_match_the_eigenproblem(p, case, scale):

@@ -22,6 +22,7 @@ References
 import numpy as np
 
 from crane.numerics.solvers import solve
+from crane.params.errors import CraneInputError
 from crane.physics.decay import girder_response
 
 
@@ -148,6 +149,42 @@ def brake_force_for_stop(params, v=None):
     p = params
     v = p.v_diz if v is None else float(v)
     return float(p.m2 * p.g + (p.m2 + p.m3_braking) * v / p.t_k)
+
+
+def drive_parabola_continued(params, t):
+    r"""Eq. (5)'s drive force continued past T [N]: what the workbook does *not* use.
+
+    .. math:: F_p = Q + F_{din}\left(1 - \frac{t^2}{T^2}\right) \qquad (5)
+
+    Eq. (5) of the paper describes the start, 0 <= t <= T;
+    :func:`crane.physics.formulas.drive_force` holds F_p = Q after T. This
+    function continues the parabola for any t >= 0, to show why: past T it
+    falls below the load's weight Q (at t = 2T it is Q − 3 F_din), a drive
+    that would brake the hoisting load (notebook 05, §2).
+
+    Parameters
+    ----------
+    params : CraneParameters
+        Uses Q [N], F_din [N] and T [s].
+    t : float or array
+        Time from the start [s], >= 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The continued parabola [N].
+
+    Examples
+    --------
+    >>> from crane.params.parameters import CraneParameters
+    >>> round(float(drive_parabola_continued(CraneParameters.from_table1(), 3.0)), 1)   # Q - 3 F_din
+    -547.5
+    """
+    t = np.asarray(t, dtype=float)
+    if not np.all(np.isfinite(t)) or np.any(t < 0):
+        raise CraneInputError(f"t must be finite and >= 0 s (time from the start), got {t!r}")
+    out = params.Q + params.F_din * (1.0 - t**2 / params.T**2)
+    return float(out) if out.ndim == 0 else out
 
 
 def drive_effective_mass(params):

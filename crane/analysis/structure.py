@@ -2,7 +2,7 @@
 
 What notebooks 01 and 02 compute (their explorers: :mod:`crane.notebook.structure`):
 
-- :func:`shape_functions`, :func:`frequency_matching_factor`: where a factor
+- :func:`shape_functions`, :func:`frequency_matching_factor`, :func:`shape_mass_factor`: where a factor
   near eq. (1)'s 0.493 comes from (equivalent kinetic energy of a deflection
   shape; the picture: :func:`crane.figures.structure.draw_shape_factors`).
 - :func:`girder_frequency`, :func:`paper_model_frequencies`: the girder
@@ -22,6 +22,7 @@ l = 1.5 m and the paper's d = 4 mm through eq. (3).
 import numpy as np
 
 from crane.analysis.modes import natural_frequencies
+from crane.params.errors import CraneInputError
 from crane.params.parameters import CraneParameters
 from crane.physics import formulas
 from crane.physics.model import CraneModel
@@ -88,6 +89,57 @@ def frequency_matching_factor():
     0.4928
     """
     return 48.0 / np.pi**4
+
+
+def shape_mass_factor(shape, n=2001):
+    r"""Reduction factor κ [-] of eq. (1) for any assumed deflection shape of the girder.
+
+    Equal kinetic energy (notebook 01, §1): a uniform girder of mass m_nk that
+    deflects as w(x, t) = q(t) φ(ξ), ξ = x/L, with φ(1/2) = 1 at midspan, has
+    the kinetic energy of one mass κ m_nk moving with the midspan,
+
+    .. math::
+
+       \kappa = \int_0^1 \varphi(\xi)^2\,d\xi .
+
+    :func:`crane.physics.formulas.mass_reduction_factor` gives the two shapes
+    of the notebook (static, 17/35; half sine, 1/2); this one takes any shape.
+
+    Parameters
+    ----------
+    shape : callable
+        φ(ξ) [-] for an array ξ in [0, 1]; must be 1 at ξ = 1/2 (the
+        coordinate q is the midspan deflection) and finite.
+    n : int, default 2001
+        Points of the numerical integration (Simpson's rule), odd, >= 3.
+
+    Returns
+    -------
+    float
+        κ [-].
+
+    Raises
+    ------
+    crane.params.errors.CraneInputError
+        ``n`` is not an odd whole number >= 3, or φ is not finite or not 1 at midspan.
+
+    Examples
+    --------
+    >>> round(shape_mass_factor(lambda xi: 1 - (2 * xi - 1) ** 2), 4)   # a parabola: 8/15
+    0.5333
+    """
+    from scipy.integrate import simpson
+
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 3 or n % 2 == 0:
+        raise CraneInputError(f"n must be an odd whole number >= 3 (points of the integration), got {n!r}")
+    xi = np.linspace(0.0, 1.0, n)
+    phi = np.asarray(shape(xi), dtype=float)
+    if phi.shape != xi.shape or not np.all(np.isfinite(phi)):
+        raise CraneInputError("the deflection shape must give one finite value [-] for each point in [0, 1]")
+    mid = float(np.asarray(shape(np.array([0.5])), dtype=float)[0])
+    if abs(mid - 1.0) > 1e-9:
+        raise CraneInputError(f"the deflection shape must be 1 at midspan (q is the midspan deflection), got {mid!r}")
+    return float(simpson(phi**2, x=xi))
 
 
 def girder_frequency(c1, m1):
