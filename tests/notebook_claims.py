@@ -197,7 +197,7 @@ CLAIMS["00"] = [
     C("nb00-21", "And the 1.47 itself", lambda: lift().psi_girder),
     C("nb00-21", "by 0.16 mm in the first", lambda: load_rise_mm(0.05)),
     C("nb00-21", "girder swings 0.61 mm", lambda: girder_swing_mm(0.05)),
-    C("nb00-21", "of critical, 11 to 63 times", lambda: zeta1() / decay.damping_ratio_from_decrement(0.3), value="11"),
+    C("nb00-21", "03_damping.ipynb)), 11 to 63 times", lambda: zeta1() / decay.damping_ratio_from_decrement(0.3), value="11"),
     C("nb00-21", "11 to 63 times the typical", lambda: zeta1() / decay.damping_ratio_from_decrement(0.05), value="63"),
     C("nb00-21", "be 17 times the load", lambda: P.m3_lifting / P.m2),
     C("nb00-22", "$Q = m_2 g = 2452.5$ N.", lambda: P.Q),
