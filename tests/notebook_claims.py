@@ -67,6 +67,22 @@ class Input:
     why: str
 
 
+@dataclass(frozen=True)
+class Size:
+    """A claim of size in words ("much smaller", "close to"): ``text`` (unique in markdown cell ``cell``)
+    holds the word, ``compute()`` gives the number behind it and ``holds(number)`` says whether the word fits.
+
+    A size word needs an entry here only when its sentence quotes no claimed number itself
+    (``tests/test_notebook_claims.py``, ``test_size_words_are_backed``).
+    """
+
+    cell: str
+    text: str
+    compute: Callable[[], float]
+    holds: Callable[[float], bool]
+    why: str
+
+
 C = Claim
 
 #: Table 1 as printed (and its SI forms the text uses), g, and the paper's own numbers.
@@ -256,10 +272,12 @@ CLAIMS["01"] = [
     C("nb01-10", "–0.05, assumed", lambda: decay.damping_ratio_from_decrement(0.3)),
     C("nb01-10", "= 8/15 = 0.5333$", lambda: shape_mass_factor(lambda xi: 1 - (2 * xi - 1) ** 2)),
     C("nb01-11", r"$48/\pi^4 = 0.4928$", frequency_matching_factor),
+    C("nb01-11", "alone weighs 150 kg", lambda: 30 * SPAN_ASSUMED),
 ]
 INPUTS["01"] = [
     Input("nb01-00", r"$$m_1 = 0.493\,m_{nk}", "eq. (1)"),
     Input("nb01-07", "30 kg/m over a span of 5 m", "an example beam"),
+    Input("nb01-11", "30 kg/m beam over 5 m", "the example beam of §2"),
     Input("nb01-07", r"$c_1 = 1.89\times10^6$ N/m", "Table 1's c1 in SI"),
     Input("nb01-10", "mass to $m_{kol} = 225$ kg", "the question's setting"),
     Input("nb01-10", "Keep $m_{kol} = 225$ kg", "the question's setting"),
@@ -1004,13 +1022,12 @@ CLAIMS["08"] = [
     C("0811f359", "limit $\\delta$ = 0.15 m", lambda: code_row(EN, "HC4").deflection_max_m),
     C("0811f359", "formula gives 0.82 s/m", lambda: fa.undamped_liftoff_slope(code_row(EN, "HC4").deflection_max_m)),
     C("0811f359", "rises at 0.53 s/m, like", lambda: slope("model: lift-off, force drive")),
-    C("0811f359", "slack from 0.42 m/s", lambda: math.ceil(slack_speed() * 100) / 100),
-    C("0811f359", "   (0.4196 m/s)", slack_speed),
-    C("0811f359", "ends at 0.41 m/s.", lambda: math.floor(slack_speed() * 100) / 100),
+    C("0811f359", "(from 0.42 m/s, 0.4196", value="0.42", compute=lambda: math.ceil(slack_speed() * 100) / 100),
+    C("0811f359", "m/s, 0.4196 m/s by the solver", slack_speed),
     C("0811f359", "$b_2 v$ = 3750 N", lambda: P.b2 * 1.0),
     C("0811f359", "$m_2 g$ = 2452.5 N", lambda: P.Q),
     C("0811f359", "(limit 0.654 m/s)", lambda: fa.liftoff_jerk_speed(P)),
-    C("0811f359", "still gives 1.646", lambda: liftoff("force", speed=1.0).psi_rope),
+    C("0811f359", "= 1.646 at 1.00 m/s", value="1.646", compute=lambda: liftoff("force", speed=1.0).psi_rope),
     C("0811f359", "about $T$ = 4.7 s", psi_1_15_time),
     C("0811f359", r"1.5 \times 0.473/0.15", lambda: lift().psi_girder - 1, value="0.473"),
     C("0811f359", "0.473/0.15 = 4.73$ s", lambda: P.T * (lift().psi_girder - 1) / 0.15, value="4.73"),
@@ -1062,4 +1079,12 @@ INPUTS["08"] = [
     Input("45ae6f5f", r"(with $\delta = 0.1$–$0.3$", "the steel girders of notebook 03"),
     Input("0811f359", "to $m_2$ = 250 kg", "Table 1's load"),
     Input("0811f359", "$T = 1.5 \\times", "Table 1's T"),
+]
+
+
+# ==== claims of size in words, whose sentence quotes no claimed number =========================
+SIZES = {key: [] for key in CLAIMS}
+SIZES["07"] = [
+    Size("e2ae3b6d", "stop a much smaller mass", lambda: (P.m2 + P.m3_braking) / (P.m2 + P.brake_inertia),
+         lambda r: r > 3, "the model's m2 + m3 over eq. (9)'s m2 + J_k: 5.83"),
 ]

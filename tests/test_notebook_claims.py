@@ -173,3 +173,66 @@ def test_a_changed_number_fails():
     bumped = printed[:-1] + str((int(printed[-1]) + 2) % 10)
     changed = registry.Claim(claim.cell, claim.text.replace(printed, bumped), claim.compute, value=bumped)
     assert check(claim)[0] and not check(changed)[0]
+
+
+# -- words of size: each is backed by a number ----------------------------------------------------
+#: Words that claim a size. "How far" and "the very start" are not claims.
+SIZE_WORDS = re.compile(r"\b(barely|hardly|negligibl[ey]|slightly|tiny|almost|practically|a little|"
+                        r"(?<!how )(?<!as )far (?:more|less|ahead|below|above|softer|stiffer|larger|smaller|from)|"
+                        r"(?:so )?much (?:more|less|smaller|larger|lower|higher|faster|slower|stiffer|softer)|"
+                        r"very (?!start)|well (?:below|above)|strongly|close to)\b", re.I)
+#: Where a sentence ends: a full stop, ? or ! before a space or line end, not after an abbreviation.
+SENTENCE_END = re.compile(r"(?<!\beq)(?<!\bEq)(?<!\be\.g)(?<!\bi\.e)(?<!\bFig)(?<!\bFigs)(?<!\bcf)[.?!](?=\s)|\n\s*\n")
+
+
+def sentence_span(text, pos):
+    starts = [m.end() for m in SENTENCE_END.finditer(text, 0, pos)]
+    end = SENTENCE_END.search(text, pos)
+    return (starts[-1] if starts else 0), (end.start() if end else len(text))
+
+
+def unbacked_size_words(cells, claims, sizes):
+    """Size words in ``cells`` (id -> text) whose sentence quotes no claim and that no Size entry covers."""
+    spans = {}
+    for claim in claims:
+        spans.setdefault(claim.cell, []).append(claim_span(cells, claim))
+    covered = {}
+    for size in sizes:
+        start = locate(cells, size.cell, size.text)
+        covered.setdefault(size.cell, []).append((start, start + len(size.text)))
+    loose = []
+    for cell, text in cells.items():
+        for m in SIZE_WORDS.finditer(text):
+            if any(a <= m.start() < b for a, b in covered.get(cell, ())):
+                continue
+            a, b = sentence_span(text, m.start())
+            if any(a <= s and e <= b for s, e in spans.get(cell, ())):
+                continue
+            loose.append(f"cell {cell}: {m.group(0)!r} in …{text[max(a, m.start() - 60):m.end() + 40]!r}…")
+    return loose
+
+
+@pytest.mark.parametrize("key", KEYS)
+def test_size_words_are_backed(key):
+    """Every "much", "hardly", "close to" … stands in a sentence with a claimed number, or has a Size entry."""
+    loose = unbacked_size_words(markdown_cells(key), registry.CLAIMS[key], registry.SIZES[key])
+    assert not loose, "size words without a number behind them:\n" + "\n".join(loose)
+
+
+@pytest.mark.parametrize("key", KEYS)
+def test_size_claims_hold(key):
+    wrong = []
+    for size in registry.SIZES[key]:
+        got = float(size.compute())
+        if not size.holds(got):
+            wrong.append(f"cell {size.cell}: {size.text!r}: {size.why}; the package gives {got:.6g}")
+    assert not wrong, "\n".join(wrong)
+
+
+def test_an_unbacked_size_word_is_found():
+    """The check is not vacuous: "barely" with no number in its sentence fails; with a claimed number it passes."""
+    cells = {"a": "The girder barely swings back. It swings to 16 % of x0."}
+    assert len(unbacked_size_words(cells, [], [])) == 1
+    claim = registry.Claim("a", "16 % of", lambda: 16.0)
+    assert len(unbacked_size_words({"a": "The girder barely swings back, to 16 % of x0."}, [claim], [])) == 0
+    assert len(unbacked_size_words(cells, [registry.Claim("a", "16 % of", lambda: 16.0)], [])) == 1

@@ -2,7 +2,8 @@
 
 After a notebook has run, the checks in ``tests/notebook_checks/<name>.py``
 (if present) run in the same kernel: they set slider values as a student
-would and assert on the plotted data and the readouts.
+would and assert on the plotted data and the readouts. Then no code cell
+above a "Try this" question may have printed its answer (``tests/try_this.py``).
 """
 import json
 import os
@@ -11,6 +12,8 @@ from pathlib import Path
 import nbformat
 import pytest
 from nbclient import NotebookClient
+
+import try_this
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
@@ -58,3 +61,6 @@ def test_notebook_executes(path, tmp_path, monkeypatch):
                             resources={"metadata": {"path": str(path.parent)}})
     client.execute()
     assert _warnings_in(nb) == []
+    # no answer of a "Try this" question printed by a code cell above it (tests/try_this.py)
+    shown = try_this.visible_in_outputs(path.name[:2], nb.cells)
+    assert not shown, f"answers printed above their questions (question: values): {shown}"
