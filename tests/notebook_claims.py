@@ -925,6 +925,8 @@ CLAIMS["08"] = [
     C("c772147f", "form's 1.714 (◆)", lambda: rope_factor_rigid_girder(P)),
     C("c772147f", "to 1.575 on a rigid", lambda: fa.rope_factor_rigid_girder_damped(P)),
     C("c772147f", "on to 1.506.", lambda: liftoff().psi_rope),
+    C("c772147f", "from 1.004 to", lambda: min(MODEL_AT_014())),
+    C("c772147f", "to 1.526 at the same", lambda: max(MODEL_AT_014())),
     C("a8ab09f0", r"$\beta_2$ = 0.17,", lambda: code_row(EN, "HC1").slope),
     C("a8ab09f0", " 0.34,", lambda: code_row(EN, "HC2").slope),
     C("a8ab09f0", " 0.51,", lambda: code_row(EN, "HC3").slope),

@@ -28,27 +28,36 @@ REPEATS = {
     "00": {2: {"47.5N": "§4's arithmetic, which the question asks the student to weigh"}},
     "01": {1: {"0.50": "Table 1's ζ, the starting point"}, 2: {"0.50": "Table 1's ζ, kept by the rule"},
            3: {"152.13kg": "the explorer's default split, the starting point"}},
-    "02": {2: {"0Hz": "the rigid-body mode, which no slider moves", "25.27Hz": "Table 1's girder mode, the reference"},
+    "02": {1: {"8.19Hz": "Table 1's rope mode, printed in §4: the answer says it does not move"},
+           4: {"2343.75cm⁴": "the inferred I printed in §1, which the answer recalls"},
+           2: {"0Hz": "the rigid-body mode, which no slider moves", "25.27Hz": "Table 1's girder mode, the reference"},
            },
     "03": {1: {"16%": "§1's error at Table 1's ζ, the comparison", "0.5": "Table 1's ζ"},
-           3: {"3.67": "§1's decrement of Table 1's girder, the input of the second half"},
+           3: {"3.67": "§1's decrement of Table 1's girder, the input of the second half",
+               "0.126": "§2's example prints this girder's δ; the question asks for the periods"},
            },
     "04": {3: {"1.473": "Table 1's ψ, the starting point"}},
-    "05": {6: {"553.6kg": "§3's mass eq. (9) stops: the answer shows it is the braking mass needed"}},
+    "05": {2: {"5.83": "Table 1's stop time printed by §4's table; the question asks how it scales"},
+           3: {"5.83": "Table 1's ratio t_stop/t_k, recalled"},
+           6: {"553.6kg": "§3's mass eq. (9) stops: the answer shows it is the braking mass needed"}},
     "06": {1: {"0.023s": "the peak time of §1, which the answer shows does not move", "1.16": "§1's overshoot factor"},
-           3: {"1.473": "Table 1's ψ, the comparison"},
+           3: {"1.473": "Table 1's ψ, the comparison",
+               "1.04": "the paper's rope factor printed by the summary (1.038) rounds alike; the girder's 1.04 is new"},
            6: {"2.785": "the real-axis bound of the section, which the question tests", "1.911mm": "Table 1's peak"}},
     "07": {1: {"5.83": "the ratio t_stop/t_k of §1, which the answer confirms"},
            2: {"0.49m": "§2's room under the load, the starting point"},
            3: {"1.911mm": "the lifting peak, the comparison"},
            4: {"0.49m": "§2's room under the load", "5.83s": "Table 1's drum stop"},
-           5: {"1.6m": "§2's first rope length below the floor, which the answer recalls"},
+           5: {"1.6m": "§2's first rope length below the floor, which the answer recalls",
+               "5.835s": "Table 1's drum stop printed above: the answer says it does not move",
+               "1.004": "the paper's rope factor printed by the summary (1.0040) rounds alike; the rope-loaded ψ is new"},
            7: {"1.333": "the paper's ratio", "1.421": "the model's ratio", "12.6MPa": "the σ₀ the question asks about",
                "35.6MPa": "the k the question asks about"}},
     "08": {2: {"5.22mm": "Table 1's deflection, an input of the formula", "4.42s/m": "the slope table the question asks to use",
                "3.6s/m": "the slope table", "0.53s/m": "the slope table", "0.15m": "HC4's limit of §2"},
            3: {"0.4196m/s": "§2's slack-rope limit, which the answer recalls; the question asks why",
                "0.42m/s": "§2's slack-rope limit, recalled", "0.654m/s": "§2's jerk limit, recalled"},
+           4: {"1.150": "the target 1.15 itself, which §5's table prints"},
            5: {"1.037": "braking at Table 1", "1.473": "lifting at Table 1, the comparison"},
            6: {"0.654m/s": "§2's jerk limit at Table 1's rope, the comparison"},
            7: {"1.115": "§4's implied factor; the question asks for the synthesis, which only the answer gives",
@@ -100,9 +109,9 @@ def questions(key, nb_cells=None):
 
 def answer_values(key, question, answer):
     """The answer's numbers (as printed, with unit, no spaces) that the question does not give."""
-    given = {n + u for _, _, n, u in number_tokens(question)}
-    found = {re.sub(r"\s", "", n + u) for _, _, n, u in number_tokens(answer)}
-    return found - given - free_values(key)
+    given = {n for _, _, n, _ in number_tokens(question)}
+    found = {re.sub(r"\s", "", n + u) for _, _, n, u in number_tokens(answer) if n not in given}
+    return found - free_values(key)
 
 
 def visible_in_markdown(key):
