@@ -455,6 +455,8 @@ INPUTS["03"] = [
     Input("a9c09f3d", "(2 ms,", "the sampling of the example"),
     Input("3279ab5a", r"$\delta \approx 0.05$–$0.3$, that", "a typical range for steel girders, assumed without a source"),
     Input("3279ab5a", "$T = 1.5$ s)", "Table 1's T"),
+    Input("3279ab5a", "decrements of 0.02 (welded) to 0.05 (ordinary bolts)", "EN 1991-1-4, Table F.2, steel bridges"),
+    Input("3279ab5a", "uses its 0.05.", "EN 1991-1-4, Table F.2"),
     Input("e3fcabba", r"(the table's $\delta = 0.1$ and $0.3$;", "two values inside the range above"),
     Input("18ba27d4", r"Set $\zeta = 0.05$", "the question's setting"),
     Input("18ba27d4", r"(the table's $\delta = 0.1$ and $0.3$)", "two values inside the typical range"),
