@@ -11,12 +11,26 @@ Lengths in mm, moments in kN m, times in s or ms on screen; SI in the data.
 """
 import numpy as np
 
-from crane.figures.plotting import fit_y, live_figure, text_size
+from crane.figures.plotting import fit_y, lecture_text, live_figure, text_size
 from crane.params.units import KN, MM
 
 BEAM_COLOR = "#2c5d9e"
 THREE_COLOR = "#d08a2e"
 STATIC_COLOR = "0.45"
+
+
+def _time_panel(ax, ylabel, three_label, static_label):
+    """A panel of an output against time: the beam's curve, the three masses' (dashed, on top: where they
+    agree both stay visible), the static value and a marker of the drawn time; the legend above it."""
+    (beam,) = ax.plot([], [], color=BEAM_COLOR, lw=2.0, label="beam, $N$ modes")
+    (three,) = ax.plot([], [], color=THREE_COLOR, lw=1.6, ls="--", label=three_label)
+    static = ax.axhline(0.0, color=STATIC_COLOR, ls=":", lw=1.0, label=static_label)
+    now = ax.axvline(0.0, color="0.3", lw=0.8)
+    ax.set_xlabel("Time $t$ [s]")
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8.5, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=2, frameon=False, borderaxespad=0.2)
+    return beam, three, static, now
 
 
 class BeamRunFigure:
@@ -53,25 +67,10 @@ class BeamRunFigure:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8.5, loc="lower center", ncols=4, bbox_to_anchor=(0.5, 1.0), frameon=False)
 
-        ax = self.ax_q
-        (self.q_three,) = ax.plot([], [], color=THREE_COLOR, lw=1.6, ls="--", label="three masses at $a$")
-        (self.q_beam,) = ax.plot([], [], color=BEAM_COLOR, lw=2.0, label="beam, $N$ modes")
-        self.q_static = ax.axhline(0.0, color=STATIC_COLOR, ls=":", lw=1.0, label="static $q_{1st}$")
-        self.q_now = ax.axvline(0.0, color="0.3", lw=0.8)
-        ax.set_xlabel("Time $t$ [s]")
-        ax.set_ylabel("Deflection under\nthe trolley $q_1$ [mm]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8.5, loc="upper right")
-
-        ax = self.ax_m
-        (self.m_three,) = ax.plot([], [], color=THREE_COLOR, lw=1.6, ls="--", label=r"three masses: $\psi(t)\,Pab/L$")
-        (self.m_beam,) = ax.plot([], [], color=BEAM_COLOR, lw=2.0, label="beam, $N$ modes")
-        self.m_static = ax.axhline(0.0, color=STATIC_COLOR, ls=":", lw=1.0, label="static $Pab/L$")
-        self.m_now = ax.axvline(0.0, color="0.3", lw=0.8)
-        ax.set_xlabel("Time $t$ [s]")
-        ax.set_ylabel("Moment under\nthe trolley $M$ [kN m]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8.5, loc="upper right")
+        self.q_beam, self.q_three, self.q_static, self.q_now = _time_panel(
+            self.ax_q, "Deflection under\nthe trolley $q_1$ [mm]", "three masses at $a$", "static $q_{1st}$")
+        self.m_beam, self.m_three, self.m_static, self.m_now = _time_panel(
+            self.ax_m, "Moment under\nthe trolley $M$ [kN m]", r"three masses: $\psi(t)\,Pab/L$", "static $Pab/L$")
         self.title = self.ax_span.set_title("", fontsize=text_size(10), loc="left", pad=22)
 
     def show(self, beam, three, t_index):
@@ -143,17 +142,18 @@ def convergence_figure(studies, fig=None, figsize=(8.8, 3.9)):
     """
     fig = fig if fig is not None else live_figure(figsize=figsize, layout="constrained")
     ax_psi, ax_err = fig.subplots(1, 2)
-    styles = {"psi_q1": ("o", "-", "deflection under the trolley"), "psi_moment": ("s", "--", "moment under the trolley")}
+    styles = {"psi_q1": ("o", "-", r"$\psi$ of $q_1$"), "psi_moment": ("s", "--", r"$\psi_M$ of the moment")}
     colors = (BEAM_COLOR, "#7b3294")
     for study, color in zip(studies, colors):
         N = np.array([r["modes"] for r in study["rows"]])
         for key, (marker, ls, what) in styles.items():
             psi = np.array([r[key] for r in study["rows"]])
-            ax_psi.plot(N, psi, marker=marker, ls=ls, color=color, label=f"{what}, {study['crane']}")
+            ax_psi.plot(N, psi, marker=marker, ls=ls, color=color, label=f"{study['crane'].split(' (')[0]}: {what}")
             err = np.abs(psi / study["converged"][key] - 1.0)
             keep = err[:-1] > 0            # the largest N is the reference of the deflections
             ax_err.plot(N[:-1][keep], err[:-1][keep], marker=marker, ls=ls, color=color)
-        ax_psi.axhline(study["three_mass"], color=color, lw=1.0, ls=":", label=f"three masses, {study['crane']}")
+        ax_psi.axhline(study["three_mass"], color=color, lw=1.0, ls=":",
+                       label=f"{study['crane'].split(' (')[0]}: three masses")
     N_ref = np.array([4.0, 64.0])
     ax_err.plot(N_ref, 0.25 * (N_ref / 4.0) ** -1.0, color="0.5", lw=1.0)
     ax_err.text(16, 0.25 / 4.0 * 1.4, r"$\propto N^{-1}$", color="0.4", fontsize=text_size(9))
@@ -169,9 +169,9 @@ def convergence_figure(studies, fig=None, figsize=(8.8, 3.9)):
     ax_err.set_ylabel(r"$|\psi(N)/\psi_\infty - 1|$ [-]")
     for ax in (ax_psi, ax_err):
         ax.grid(alpha=0.3, which="both")
-    fig.legend(*ax_psi.get_legend_handles_labels(), loc="outside lower center", ncols=2, fontsize=text_size(8),
+    fig.legend(*ax_psi.get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=text_size(8.5),
                frameon=False)
-    return fig
+    return lecture_text(fig)
 
 
 def trolley_figure(rows, fig=None, figsize=(8.8, 3.8)):
@@ -188,7 +188,8 @@ def trolley_figure(rows, fig=None, figsize=(8.8, 3.8)):
     ax_psi, ax_m = fig.subplots(1, 2)
     a = np.array([r["a_over_L"] for r in rows])
     ax_psi.plot(a, [r["psi_q1"] for r in rows], "o-", color=BEAM_COLOR, label=r"beam: $\psi$ of $q_1$")
-    ax_psi.plot(a, [r["psi_moment"] for r in rows], "s--", color=BEAM_COLOR, label=r"beam: $\psi_M$ of the moment")
+    ax_psi.plot(a, [r["psi_moment_converged"] for r in rows], "s--", color=BEAM_COLOR,
+                label=r"beam: $\psi_M$ of the moment (converged)")
     ax_psi.plot(a, [r["psi_three_mass"] for r in rows], "^:", color=THREE_COLOR, label=r"three masses with $c(a)$")
     ax_psi.set_xlabel("Trolley position $a/L$ [-]")
     ax_psi.set_ylabel(r"Dynamic factor $\psi$ [-]")
@@ -200,7 +201,7 @@ def trolley_figure(rows, fig=None, figsize=(8.8, 3.8)):
     ax_m.legend(fontsize=8, loc="lower right")
     for ax in (ax_psi, ax_m):
         ax.grid(alpha=0.3)
-    return fig
+    return lecture_text(fig)
 
 
 def mode_shapes_figure(model, count=4, fig=None, figsize=(8.8, 3.4)):
@@ -230,4 +231,4 @@ def mode_shapes_figure(model, count=4, fig=None, figsize=(8.8, 3.4)):
         ax.grid(alpha=0.3)
         ax.invert_yaxis() if not ax.yaxis_inverted() else None
     np.atleast_1d(axes)[0].set_ylabel("Girder shape (down) [-]")
-    return fig
+    return lecture_text(fig)
