@@ -66,8 +66,13 @@ REPEATS = {
            8: {"1.10": "EN's coefficients of §2, inputs of the question", "0.34": "EN's coefficients of §2",
                "0.3": "EN's class limits of §2", "0.8m": "EN's class limits of §2", "1.148": "§5's table",
                "5.22mm": "Table 1's deflection of §5"}},
-    "09": {1: {"1.194": "one mode's ψ_M, stated above: the answer says a second mode keeps it"},
-           2: {"1.473": "ψ_q1 at midspan, stated above: the answer says it stays"}},
+    "09": {1: {"1.194": "one mode's ψ_M, stated above: the answer says a second mode keeps it",
+               "1.321": "printed by the convergence table above; the question asks why the second mode changes nothing"},
+           2: {"1.473": "ψ_q1 at midspan, stated above: the answer says it stays"},
+           4: {"25.27Hz": "Table 1's girder frequency, the starting point",
+               "1.469": "printed by the long-span study above (an answer shown before its question: for the notebook's "
+                        "author to reword)",
+               "1.470": "printed by the long-span study above (the same)"}},
 }
 
 
