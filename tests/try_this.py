@@ -70,9 +70,8 @@ REPEATS = {
                "1.321": "printed by the convergence table above; the question asks why the second mode changes nothing"},
            2: {"1.473": "ψ_q1 at midspan, stated above: the answer says it stays"},
            4: {"25.27Hz": "Table 1's girder frequency, the starting point",
-               "1.469": "printed by the long-span study above (an answer shown before its question: for the notebook's "
-                        "author to reword)",
-               "1.470": "printed by the long-span study above (the same)"}},
+               "1.469": "the long-span study above: the question asks to predict from it",
+               "1.470": "the long-span study above: the question asks to predict from it"}},
 }
 
 
