@@ -3,7 +3,16 @@
 One RK4 step of size h multiplies a mode ẋ = λx by the amplification factor
 R(hλ); the method is stable for the model while |R(hλ)| <= 1 for every
 eigenvalue λ of every phase's system matrix A (:class:`crane.physics.model.Phase`).
-Used by notebook 06 (:class:`crane.notebook.motion.RK4Explorer`).
+Used by notebook 06 (:class:`crane.notebook.motion.RK4Explorer`) and by the step check of every
+run (:func:`crane.numerics.solvers.check_step`).
+
+Round-off never decides a refusal. LAPACK returns the eigenvalues of a phase
+only up to round-off, and by how much depends on the processor and the BLAS:
+the drum's rigid-body mode (λ = 0, twice: a free position and a constant
+speed) comes out as +1.8e-14 1/s on one machine and -3e-15 1/s on another, and
+a positive real part means "unstable" to the stability test. So, per phase,
+every part of an eigenvalue within :data:`ZERO_RTOL` of the largest |λ| of
+that phase is set to zero before it is judged (:func:`phase_eigenvalues`).
 """
 import math
 
@@ -40,6 +49,9 @@ RK4_REAL_AXIS_LIMIT = _real_axis_limit()
 def ray_limit(lam):
     """Largest h [s] with |R(hλ)| <= 1 for one eigenvalue λ [1/s] (``inf`` for λ = 0).
 
+    λ is taken as given: a real part of +1e-14 is an unstable mode (0.0). Eigenvalues from
+    LAPACK go through :func:`snap_to_zero` first (:func:`eigenvalues_of`).
+
     Along the ray h·λ the first crossing of |R| = 1 is found by a scan and
     :func:`scipy.optimize.brentq`. For a real λ < 0 this is 2.785/|λ|; for a
     damped oscillation (ζ ≈ 0.5, λ at 120° from the positive real axis) it is
@@ -67,9 +79,71 @@ def ray_limit(lam):
     return brentq(lambda h: abs(complex(rk4_amplification(h * lam))) - 1.0, hs[i - 1], hs[i], xtol=1e-15)
 
 
+#: Relative tolerance below which a real or imaginary part of an eigenvalue counts as zero [-],
+#: relative to the largest |λ| of the same phase (:func:`snap_to_zero`).
+#:
+#: Why 1e-6: a simple eigenvalue is perturbed by round-off of about ε‖A‖ (ε = 2.2e-16), but the
+#: drum's rigid-body mode is a double zero with one eigenvector (a Jordan block: position and
+#: speed), which round-off splits into ±√(ε‖A‖·|λ|max) — 4e-9 relative to |λ|max for Table 1
+#: (‖A‖ ≈ c1/m1 = 2.5e4 1/s², |λ|max = 159 1/s), up to ~1e-7 for the stiffest cranes of the
+#: ranges. 1e-6 lies above any such split and far below any damping a crane has (a mode with
+#: |Re λ| < 1e-6 |λ|max would need a damping ratio below 1e-6): such a mode is undamped to the
+#: stability test, which is then decided by its imaginary part alone.
+ZERO_RTOL = 1e-6
+
+
+def snap_to_zero(lams, rtol=ZERO_RTOL):
+    """The eigenvalues of one phase with their round-off parts set to zero [1/s].
+
+    Parameters
+    ----------
+    lams : array_like of complex
+        The eigenvalues of one phase's system matrix A [1/s].
+    rtol : float
+        A real or imaginary part with ``|part| <= rtol * max|λ|`` becomes exactly 0
+        (:data:`ZERO_RTOL`).
+
+    Returns
+    -------
+    numpy.ndarray of complex
+
+    Examples
+    --------
+    >>> snap_to_zero([1.8e-14, -3e-15 + 1e-15j, -79.4 + 137.5j]).tolist()
+    [0j, 0j, (-79.4+137.5j)]
+    """
+    lams = np.array(lams, dtype=complex).ravel()
+    if not len(lams):
+        return lams
+    scale = float(np.abs(lams).max())
+    if not np.isfinite(scale):
+        return lams
+    real, imag = lams.real.copy(), lams.imag.copy()
+    real[np.abs(real) <= rtol * scale] = 0.0
+    imag[np.abs(imag) <= rtol * scale] = 0.0
+    return real + 1j * imag
+
+
+def phase_eigenvalues(A, rtol=ZERO_RTOL):
+    """The eigenvalues λ [1/s] of one phase's system matrix A (any size), round-off parts zero
+    (:func:`snap_to_zero`)."""
+    return snap_to_zero(np.linalg.eigvals(np.asarray(A, dtype=float)), rtol)
+
+
+def eigenvalues_of(phases, rtol=ZERO_RTOL):
+    """The eigenvalues of the system matrices A of ``phases``, each phase snapped on its own
+    scale (:func:`phase_eigenvalues`), in one array [1/s]."""
+    return np.concatenate([phase_eigenvalues(phase.A, rtol) for phase in phases])
+
+
+def step_limit(lams):
+    """Largest stable RK4 step [s] for all of ``lams`` [1/s] (already snapped): min of :func:`ray_limit`."""
+    return min((ray_limit(lam) for lam in lams), default=math.inf)
+
+
 def _eigenvalues(model):
     """The eigenvalues λ [1/s] of the system matrices A of all the model's phases, in one array."""
-    return np.concatenate([np.linalg.eigvals(phase.A) for phase in model.phases()])
+    return eigenvalues_of(model.phases())
 
 
 def stiffest_mode(model):
@@ -101,7 +175,7 @@ def stiffest_mode(model):
     omega_max = float(abs(lams[k]))
     return {
         "omega_max": omega_max, "lam": complex(lams[k]),
-        "h_limit": min(ray_limit(lam) for lam in lams),
+        "h_limit": step_limit(lams),
         "h_real_axis": RK4_REAL_AXIS_LIMIT / omega_max,
         "frequency_hz": omega_max / (2 * math.pi),
         "eigenvalues": lams,

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from crane.numerics.rk4_stability import ray_limit
+from crane.numerics.rk4_stability import ZERO_RTOL, eigenvalues_of, step_limit
 from crane.params.errors import CraneInputError, check_in_range, check_positive
 from crane.physics.liftoff import LiftoffModel
 from crane.physics.model import CraneModel, check_choice, drum_stop_estimate
@@ -97,8 +97,19 @@ def check_step(phases, method, dt):
         for ``"rk4"``, the largest step with |R(hλ)| <= 1 for every eigenvalue λ
         of every phase (:func:`crane.numerics.rk4_stability.ray_limit`): beyond it
         RK4's solution grows without bound.
+
+    Notes
+    -----
+    Any number of states: the eigenvalues are those of each phase's A, whatever its size.
+    Round-off does not decide: parts of an eigenvalue within
+    :data:`~crane.numerics.rk4_stability.ZERO_RTOL` (1e-6) of the phase's largest |λ| count as
+    zero (:func:`crane.numerics.rk4_stability.eigenvalues_of`), so the drum's rigid-body mode,
+    which LAPACK returns as +1.8e-14 1/s on one processor and -3e-15 1/s on another, is
+    λ = 0 on every machine, and the same inputs get the same decision everywhere.
     """
-    lams = np.concatenate([np.linalg.eigvals(phase.A) for phase in phases])
+    lams = eigenvalues_of(phases, ZERO_RTOL)
+    if not len(lams) or not np.all(np.isfinite(lams)):
+        raise CraneInputError("the system matrix of this run is not finite; check the parameters' values")
     omega = float(np.abs(lams.imag).max())
     if omega > 0.0:
         period = 2.0 * math.pi / omega
@@ -109,7 +120,12 @@ def check_step(phases, method, dt):
                 f"({omega / (2 * math.pi):.4g} Hz, period {period * 1e3:.4g} ms): its peaks would fall "
                 f"between the samples; use dt <= {limit * 1e3:.4g} ms ({SAMPLES_PER_PERIOD} samples a period)")
     if method == "rk4":
-        h_limit = min(ray_limit(lam) for lam in lams)
+        h_limit = step_limit(lams)
+        if h_limit == 0.0:  # a mode that grows in the equations themselves, beyond round-off
+            grow = lams[int(np.argmax(lams.real))]
+            raise CraneInputError(
+                f"this run has a growing mode (λ = {grow.real:.4g}{grow.imag:+.4g}j 1/s): no RK4 step is "
+                "stable for it; check the parameters (damping b1, b2 >= 0), or use method 'exact'")
         if dt > h_limit:
             stiffest = float(np.abs(lams).max()) / (2 * math.pi)
             raise CraneInputError(
