@@ -14,9 +14,9 @@ import sys
 from pathlib import Path
 
 from crane.cli import standards as cli_standards
-from crane.figures.exports import open_new, safe_path
 from crane.numerics.solvers import solve
 from crane.params.errors import CraneInputError, DataFileError
+from crane.params.files import target_path, write_new
 from crane.params.parameters import FIELDS, CraneParameters
 
 #: Paper symbols accepted by ``--set`` and the parameter field each sets.
@@ -175,15 +175,14 @@ def _simulate(args):
     params = parameters_from_args(args)
     options = {"liftoff": {"drive": args.drive or "speed"}} if args.case == "liftoff" else {}
     variant = "rope-loaded" if args.case == "liftoff" else (args.variant or "paper")
-    csv_path = safe_path(args.csv, overwrite=args.force, option="--csv") if args.csv is not None else None
+    csv_path = target_path(args.csv, overwrite=args.force, option="--csv") if args.csv is not None else None
     result = solve(params, args.case, variant=variant, method=args.method,
                    t_end=args.t_end, dt=args.dt, **options)
     data = summary_json(result)
     text = {**data, "load_height_min_m": result.summary.load_height_min_m,
             "holding_force_max_N": result.summary.holding_force_max_N}
-    if csv_path is not None:   # created now, exclusively: a file that appeared meanwhile is kept
-        with open_new(csv_path, overwrite=args.force, option="--csv") as handle:
-            result.frame.to_csv(handle)
+    if csv_path is not None:   # whole or not at all; without --force a file that appeared meanwhile is kept
+        write_new(csv_path, result.frame.to_csv, overwrite=args.force, option="--csv", checked=True)
     if args.json:
         print(json.dumps(data, indent=2, allow_nan=False))
     else:

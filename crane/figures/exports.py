@@ -1,46 +1,29 @@
-"""Safe file names for exports: nothing a user made is overwritten silently."""
+"""Exports: file names, the figures and CSVs of the export bar, the CSV header and its reader.
+
+Every file is written whole or not at all (:mod:`crane.params.files`): nothing a user made is
+overwritten, and a kill or a full disk never leaves a part of a file under its name."""
 from pathlib import Path
 import re
 
 from crane.params.errors import CraneInputError
+from crane.params.files import target_path, write_new, write_unique
 from crane.params.parameters import FIELDS
 
 
 def safe_path(path, *, overwrite=False, option="path"):
-    """Return ``Path(path)`` if a file may be written there, else raise CraneInputError.
-
-    An empty name, a folder, or a missing parent folder is refused; an
-    existing file too unless ``overwrite`` is true. The file itself is
-    created only when written (:func:`open_new`), so that one that appears in
-    the meantime is kept.
-    """
-    if path is None or not str(path).strip():
-        raise CraneInputError(f"{option} needs a file name, got {str(path)!r}")
-    path = Path(path)
-    if path.is_dir():
-        raise CraneInputError(f"{option}: {path} is a folder; give a file name")
-    if path.exists() and not overwrite:
-        raise CraneInputError(f"{option}: {path} exists; refusing to overwrite it (use --force)")
-    if not path.parent.is_dir():
-        raise CraneInputError(f"{option}: folder {path.parent} does not exist")
-    return path
+    """Return ``Path(path)`` if a file may be written there, else raise CraneInputError
+    (:func:`crane.params.files.target_path`; the file is written by :func:`write_file`)."""
+    return target_path(path, overwrite=overwrite, option=option)
 
 
-def open_new(path, *, overwrite=False, binary=False, option="path"):
-    """Open ``path`` for writing: created exclusively (mode ``"x"``) unless ``overwrite``.
-
-    A file that appeared since :func:`safe_path` checked is kept: CraneInputError.
-    """
-    mode = ("w" if overwrite else "x") + ("b" if binary else "")
-    try:
-        return open(path, mode, **({} if binary else {"encoding": "utf-8", "newline": ""}))
-    except FileExistsError:
-        raise CraneInputError(f"{option}: {path} was created while this ran; keeping it "
-                              "(run again with --force to replace it)") from None
+def write_file(path, write, *, overwrite=False, binary=False, option="path"):
+    """Write a file whole or not at all (:func:`crane.params.files.write_new`); returns its Path."""
+    return write_new(path, write, overwrite=overwrite, binary=binary, option=option)
 
 
 def unique_path(folder, stem, suffix):
-    """``folder/stem.suffix``, or ``stem-2.suffix``, ``stem-3`` ... if taken."""
+    """``folder/stem.suffix``, or ``stem-2.suffix``, ``stem-3`` ... if taken (for display; the
+    export itself takes its name as it is written, :func:`crane.params.files.write_unique`)."""
     folder = Path(folder)
     candidate = folder / f"{stem}{suffix}"
     n = 2
@@ -48,22 +31,6 @@ def unique_path(folder, stem, suffix):
         candidate = folder / f"{stem}-{n}{suffix}"
         n += 1
     return candidate
-
-
-def open_unique(folder, stem, suffix, binary=False):
-    """(path, handle) of a file created exclusively as ``stem``, ``stem-2``, ... ``suffix`` in folder.
-
-    The first free name is taken at the moment of creation (mode ``"x"``), so
-    two exports never write to one file and none replaces a file that exists.
-    """
-    folder = Path(folder)
-    n = 1
-    while True:
-        path = folder / (f"{stem}{suffix}" if n == 1 else f"{stem}-{n}{suffix}")
-        try:
-            return path, open(path, "xb" if binary else "x", **({} if binary else {"encoding": "utf-8", "newline": ""}))
-        except FileExistsError:
-            n += 1
 
 
 def parameter_stem(case, **values):
@@ -193,23 +160,26 @@ def export_figure(fig, folder, stem, parameters, formats=("png", "pdf", "svg"), 
         The files written.
     """
     folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise CraneInputError(f"export: cannot make the folder {folder}: {exc.strerror or exc}; "
+                              "choose another folder (CRANE_EXPORT_DIR)") from None
     title = title or stem
-    written = []
     for fmt in formats:
         if fmt not in FIGURE_FORMATS:
             raise CraneInputError(f"unknown figure format {fmt!r}; valid: {', '.join(FIGURE_FORMATS)}")
-        path, handle = open_unique(folder, stem, f".{fmt}", binary=True)
-        with handle:
+    written = []
+    for fmt in formats:
+        def save(handle, fmt=fmt):
             fig.savefig(handle, format=fmt, metadata=figure_metadata(fmt, title, parameters),
                         bbox_inches="tight", **FIGURE_FORMATS[fmt])
-        written.append(path)
+        written.append(write_unique(folder, stem, f".{fmt}", save, binary=True))
     if frame is not None:
-        path, handle = open_unique(folder, stem, ".csv")
-        with handle:
+        def save_csv(handle):
             handle.write(f"# {title}\n")
             for name, value in parameters.items():
                 handle.write(header_line(name, value) + "\n")
             frame.to_csv(handle)
-        written.append(path)
+        written.append(write_unique(folder, stem, ".csv", save_csv))
     return written

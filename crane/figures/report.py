@@ -26,7 +26,8 @@ from crane.analysis.stress import (SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER, SIG
                        paper_stress_comparison)
 from crane.params.errors import CraneInputError
 from crane.figures import schematics
-from crane.figures.exports import FIGURE_FORMATS, figure_metadata, open_new
+from crane.figures.exports import FIGURE_FORMATS, figure_metadata
+from crane.params.files import target_path, write_new
 from crane.params.parameters import CraneParameters
 from crane.figures.plotting import label, screen
 from crane.numerics.solvers import solve
@@ -258,14 +259,21 @@ def write_report_figures(out_dir: Path, formats: list[str], overwrite: bool = Fa
             raise CraneInputError(f"--out: {existing[0]} exists{more}; refusing to overwrite it (use --force)")
     from matplotlib.figure import Figure
 
-    out_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise CraneInputError(f"--out: cannot make the folder {out_dir}: {exc.strerror or exc}; "
+                              "choose another folder") from None
+    for paths in targets:  # a folder or a device under a figure's name: refused before anything is drawn
+        for path in paths:
+            target_path(path, overwrite=True, option="--out")
     runs = _runs(params)
     written = []
     for (name, title, size, draw), paths in zip(specs, targets):
         fig = Figure(figsize=size, layout="constrained")
         meta = draw(fig, runs)
         for fmt, path in zip(formats, paths):
-            with open_new(path, overwrite=overwrite, binary=True, option="--out") as handle:
+            def save(handle, fig=fig, fmt=fmt, title=title, meta=meta):
                 fig.savefig(handle, format=fmt, metadata=figure_metadata(fmt, title, meta), **FIGURE_FORMATS[fmt])
-            written.append(path)
+            written.append(write_new(path, save, overwrite=overwrite, binary=True, option="--out", checked=True))
     return written
