@@ -27,6 +27,7 @@ import numpy as np
 import pandas as pd
 
 from crane.params.errors import CraneInputError, DataFileError
+from crane.params.files import read_text
 from crane.params.parameters import RANGES
 from crane.params.table1 import DATA_DIR
 
@@ -151,11 +152,14 @@ def load_standards(path=None):
     Raises
     ------
     crane.params.errors.DataFileError
-        The file cannot be read, a column is missing, a row has the wrong number
-        of fields, a number is not a finite number, a code, unit or class is
-        unknown or repeated, a ``source`` does not say the values are a secondary
-        transcription, or the EN 13001-2 deflection ranges leave a gap. The
-        message names the file, the line and the problem.
+        The file cannot be read or is not a regular file of at most 1 MB in UTF-8 text
+        (:func:`crane.params.files.read_text`), a column is missing, repeated or unknown, a
+        row has the wrong number of fields, a number is not a finite number, a code, unit or
+        class is unknown or repeated, a code has no row, a factor (intercept, factor_min,
+        factor_max, intercept_hd3_hd5) is outside :data:`FACTOR_RANGE` (below 1: the load
+        lighter than at rest), a slope is negative or steeper than :data:`MAX_SLOPE`, a
+        ``source`` does not say the values are a secondary transcription, or the EN 13001-2
+        deflection ranges leave a gap. The message names the file, the line and the problem.
 
     Examples
     --------
@@ -163,21 +167,33 @@ def load_standards(path=None):
     >>> [(r.code, r.cls) for r in rows][:2]
     [('EN 13001-2', 'HC1'), ('EN 13001-2', 'HC2')]
     """
-    path = STANDARDS_CSV if path is None else Path(path)
+    path, text = read_text(STANDARDS_CSV if path is None else path, what="data file")
+    reader = csv.reader(text.splitlines(), strict=True)
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise DataFileError(f"{path}: cannot read the data file ({exc.strerror})") from None
-    reader = csv.reader(text.splitlines())
-    header = [name.strip() for name in next(reader, [])]
+        header = [name.strip() for name in next(reader, [])]
+    except csv.Error as exc:
+        raise DataFileError(f"{path}, line 1: not CSV ({exc}); check the quotes") from None
     missing = [c for c in REQUIRED_COLUMNS if c not in header]
     if missing:
         raise DataFileError(
             f"{path}, line 1: missing column(s) {', '.join(missing)}; "
             f"required: {', '.join(REQUIRED_COLUMNS)}"
         )
+    repeated = sorted({c for c in header if header.count(c) > 1})
+    if repeated:
+        raise DataFileError(f"{path}, line 1: column(s) {', '.join(repeated)} given twice; keep one of each")
+    extra = [c for c in header if c not in REQUIRED_COLUMNS]
+    if extra:
+        raise DataFileError(f"{path}, line 1: unknown column(s) {', '.join(map(repr, extra))}; "
+                            f"the columns are {', '.join(REQUIRED_COLUMNS)}")
     rows, seen = [], {}
-    for fields in reader:
+    while True:
+        try:
+            fields = next(reader)
+        except StopIteration:
+            break
+        except csv.Error as exc:
+            raise DataFileError(f"{path}, line {reader.line_num}: not CSV ({exc}); check the quotes") from None
         line = reader.line_num
         if not any(field.strip() for field in fields):
             continue  # blank line
@@ -192,8 +208,25 @@ def load_standards(path=None):
         seen[key] = line
     if not rows:
         raise DataFileError(f"{path}: no data rows")
+    absent = [code for code in CODES if not any(r.code == code for r in rows)]
+    if absent:
+        raise DataFileError(f"{path}: no row for {', '.join(absent)}; every code of {', '.join(CODES)} "
+                            "needs at least one row")
     _check_deflection_ranges(rows, path)
     return tuple(rows)
+
+
+#: What a dynamic factor of the table may be [-]: at least 1 (the static load), at most 3.
+FACTOR_RANGE = (1.0, 3.0)
+#: Steepest slope of a factor over the hoisting speed [s/m] (the table's steepest: CMAA's 0.98).
+MAX_SLOPE = 2.0
+#: Largest characteristic deflection of an EN 13001-2 class bound [m].
+MAX_DEFLECTION = 10.0
+
+
+def _short(text, n=40):
+    """``repr`` of a field for a message, at most about ``n`` characters."""
+    return repr(text if len(text) <= n else text[:n] + "...")
 
 
 def _parse_row(raw, where, line, path):
@@ -215,9 +248,9 @@ def _parse_row(raw, where, line, path):
         try:
             value = float(text)
         except ValueError:
-            raise DataFileError(f"{where}: column {name!r} is not a number: {text!r}") from None
+            raise DataFileError(f"{where}: column {name!r} is not a number: {_short(text)}") from None
         if not math.isfinite(value):
-            raise DataFileError(f"{where}: column {name!r} must be finite, got {text!r}")
+            raise DataFileError(f"{where}: column {name!r} must be finite, got {_short(text)}")
         numbers[name] = value
     speed_unit = raw["speed_unit"]
     if speed_unit not in SPEED_UNITS:
@@ -231,6 +264,19 @@ def _parse_row(raw, where, line, path):
         )
     if numbers["speed_cap"] is not None and numbers["speed_cap"] <= 0:
         raise DataFileError(f"{where}: speed_cap must be > 0 {speed_unit}, got {numbers['speed_cap']!r}")
+    # physical rules: a dynamic factor is at least 1 at every speed, and grows with it
+    for name in ("intercept", "intercept_hd3_hd5", "factor_min", "factor_max"):
+        low, high = FACTOR_RANGE
+        if numbers[name] is not None and not low <= numbers[name] <= high:
+            raise DataFileError(f"{where}: {name} = {numbers[name]!r} is a dynamic factor and must be between "
+                                f"{low:g} and {high:g} (a factor below 1 would make the load lighter)")
+    slope_si = numbers["slope"] / SPEED_UNITS[speed_unit]  # [s/m]
+    if not 0 <= slope_si <= MAX_SLOPE:
+        raise DataFileError(f"{where}: slope = {numbers['slope']!r} {raw['slope_unit']} ({slope_si:.4g} s/m) must be "
+                            f"between 0 and {MAX_SLOPE:g} s/m: the factor grows with the hoisting speed")
+    for name in ("deflection_min_m", "deflection_max_m"):
+        if numbers[name] is not None and not 0 <= numbers[name] <= MAX_DEFLECTION:
+            raise DataFileError(f"{where}: {name} = {numbers[name]!r} m must be between 0 and {MAX_DEFLECTION:g} m")
     low, high = numbers["factor_min"], numbers["factor_max"]
     if low is not None and high is not None and low > high:
         raise DataFileError(f"{where}: factor_min {low!r} is above factor_max {high!r}")

@@ -84,35 +84,139 @@ def header_line(name, value):
     return f"# {name} = {header_value(value)}" + (f" {unit}" if unit else "")
 
 
+#: Most ``#`` lines a header may have, and the longest line [characters]: an export has one per
+#: parameter (17) and a title.
+MAX_HEADER_LINES = 500
+MAX_HEADER_LINE = 10_000
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+
+
 def read_header(path):
     """The ``# name = value [unit]`` lines of an exported CSV as {name: (value, unit)}.
 
-    A number with a unit comes back as float, one without as it was
-    written (int, float), a quoted string as the string; ``unit`` is ""
-    where none was written; anything else as the text. The title line is
-    skipped.
+    A number with a unit comes back as float, one without as it was written (int, float), a
+    quoted string as the string, ``True``/``False``/``None`` as themselves; ``unit`` is "" where
+    none was written. The first line may be the title (``# text``, no ``=``): it is skipped.
+
+    Only what can be trusted is read; anything else raises
+    :class:`crane.params.errors.DataFileError` naming the file, the line and what to change:
+
+    - the file: a regular file (not a folder, pipe or device), UTF-8 text (a byte-order mark is
+      fine), no NUL byte (not an image or a spreadsheet);
+    - the structure: after the title, every ``#`` line is ``# name = value [unit]`` with a name
+      of letters, digits and ``_``; no name twice; at most :data:`MAX_HEADER_LINES` lines of
+      :data:`MAX_HEADER_LINE` characters; the header ends with a complete line and the time
+      series' column line follows (a file cut inside the header is refused, not read short);
+      when a parameter of :data:`crane.params.parameters.FIELDS` is there, all are;
+    - each value: finite (``nan``, ``inf``, ``1e999`` refused); a parameter of ``FIELDS`` in its
+      SI unit exactly (``# c1 = 18`` with the unit missing is refused: a cut line) and within
+      :data:`crane.params.parameters.RANGES`.
     """
     import ast
+    import math
 
-    out = {}
-    with open(path, encoding="utf-8") as handle:
-        for line in handle:
-            if not line.startswith("#"):
+    from crane.params.errors import DataFileError
+    from crane.params.files import check_regular_file, decode_text
+    from crane.params.parameters import RANGES
+
+    path = check_regular_file(path, max_bytes=None, what="exported CSV")
+    out, first_line = {}, {}
+    try:
+        handle = open(path, "rb")
+    except OSError as exc:
+        raise DataFileError(f"{path}: cannot read the exported CSV ({exc.strerror or exc})") from None
+    with handle:
+        number = 0
+        while True:
+            raw = handle.readline(MAX_HEADER_LINE + 2)
+            number += 1
+            where = f"{path}, line {number}"
+            if not raw:
+                if number == 1:
+                    raise DataFileError(f"{path}: the file is empty; export it again")
+                raise DataFileError(f"{where}: the file ends after its header, without the time series: "
+                                    "it is cut; export it again")
+            if not raw.startswith(b"#") and not (number == 1 and raw.startswith(b"\xef\xbb\xbf#")):
+                decode_text(raw, where)  # the column line: text too
                 break
+            if number > MAX_HEADER_LINES:
+                raise DataFileError(f"{where}: more than {MAX_HEADER_LINES} header lines; not an export "
+                                    "of the workbook")
+            if len(raw) > MAX_HEADER_LINE:
+                raise DataFileError(f"{where}: a header line longer than {MAX_HEADER_LINE} characters; "
+                                    "not an export of the workbook")
+            line = decode_text(raw, path if number == 1 else where)
+            if not line.endswith("\n"):
+                raise DataFileError(f"{where}: the file ends inside this header line: it is cut; export it again")
+            line = line.rstrip("\r\n")
+            if number == 1 and " = " not in line:
+                continue  # the title
             if " = " not in line:
-                continue
-            name, text = line[1:].strip().split(" = ", 1)
-            try:
-                out[name] = (ast.literal_eval(text), "")
-                continue
-            except (ValueError, SyntaxError):
-                pass
-            number, _, unit = text.partition(" ")
-            try:
-                out[name] = (float(number), unit)
-            except ValueError:
-                out[name] = (text, "")
+                raise DataFileError(f"{where}: not a '# name = value unit' line: {line[:60]!r}")
+            name, text = line[1:].split(" = ", 1)
+            name, text = name.strip(), text.strip()
+            if not _NAME.match(name):
+                raise DataFileError(f"{where}: {'no' if not name else 'a bad'} parameter name {name!r} before "
+                                    "' = '; write it as '# name = value unit'")
+            if name in out:
+                raise DataFileError(f"{where}: {name} is given twice (first on line {first_line[name]}); "
+                                    "keep one line per parameter")
+            out[name] = _header_value(name, text, where, RANGES, ast, math)
+            first_line[name] = number
+    present = [n for n in FIELDS if n in out]
+    if present:
+        missing = [n for n in FIELDS if n not in out]
+        if missing:
+            raise DataFileError(f"{path}: the header lacks the parameter(s) {', '.join(missing)}; "
+                                "it is incomplete (export it again)")
     return out
+
+
+def _header_value(name, text, where, ranges, ast, math):
+    """(value, unit) of one header line, checked (see :func:`read_header`)."""
+    from crane.params.errors import DataFileError
+
+    if name in FIELDS:
+        unit = FIELDS[name][1]
+        number, _, written_unit = text.partition(" ")
+        written_unit = written_unit.strip()
+        if written_unit != unit:
+            got = f"unit {written_unit!r}" if written_unit else "no unit"
+            raise DataFileError(f"{where}: {name} needs its unit {unit!r}, got {got} in {text!r}; "
+                                f"write it as '# {name} = VALUE {unit}' (a line cut short?)")
+        try:
+            value = float(number)
+        except ValueError:
+            raise DataFileError(f"{where}: {name} is not a number: {number!r}") from None
+        low, high = ranges[name]
+        if not math.isfinite(value) or not low <= value <= high:
+            raise DataFileError(f"{where}: {name} = {number} {unit} must be a finite number between "
+                                f"{low:g} and {high:g} {unit}")
+        return value, unit
+    try:
+        value = ast.literal_eval(text)
+    except (ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
+        value = None
+    else:
+        if isinstance(value, bool) or value is None or isinstance(value, str):
+            return value, ""
+        if isinstance(value, (int, float)) and abs(value) <= 1.7976931348623157e308 and math.isfinite(value):
+            return value, ""
+        if isinstance(value, (int, float)):
+            raise DataFileError(f"{where}: {name} must be a finite number, got {text!r}")
+        raise DataFileError(f"{where}: {name} must be a number, a quoted text, True, False or None, got {text!r}")
+    number, _, unit = text.partition(" ")
+    unit = unit.strip()
+    try:
+        value = float(number)
+    except ValueError:
+        raise DataFileError(f"{where}: {name} must be a number (with a unit), a quoted text, True, False or "
+                            f"None, got {text!r}") from None
+    if not math.isfinite(value):
+        raise DataFileError(f"{where}: {name} must be a finite number, got {text!r}")
+    if not unit or not unit.isprintable():
+        raise DataFileError(f"{where}: {name}: a bad unit in {text!r}")
+    return value, unit
 
 
 #: Formats an export button writes, with the savefig options of each.

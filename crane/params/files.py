@@ -235,7 +235,7 @@ def check_regular_file(path, *, max_bytes=MAX_TABLE_BYTES, what="data file"):
     try:
         info = path.stat()
     except FileNotFoundError:
-        raise DataFileError(f"{path}: no such {what}; check the name and folder") from None
+        raise DataFileError(f"{path}: cannot read the {what}: no such file; check the name and folder") from None
     except OSError as exc:
         raise DataFileError(f"{path}: cannot read the {what} ({exc.strerror or exc})") from None
     if stat.S_ISDIR(info.st_mode):

@@ -244,7 +244,7 @@ class CraneParameters:
     @classmethod
     def from_table1(cls, path=TABLE1_CSV, g=9.81):
         """Table 1 of the paper in SI, with Q = m2*g (the printed Q is not used)."""
-        values = load_table1(path)
+        values = load_table1(path, ranges=RANGES)
         return cls(**{f.name: values[f.name] for f in fields(cls) if f.name != "g"}, g=g)
 
     def with_values(self, **si_values):
