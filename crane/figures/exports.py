@@ -137,7 +137,7 @@ def read_header(path):
                 raise DataFileError(f"{where}: the file ends after its header, without the time series: "
                                     "it is cut; export it again")
             if not raw.startswith(b"#") and not (number == 1 and raw.startswith(b"\xef\xbb\xbf#")):
-                decode_text(raw, where)  # the column line: text too
+                decode_text(raw, path, number)  # the column line: text too
                 break
             if number > MAX_HEADER_LINES:
                 raise DataFileError(f"{where}: more than {MAX_HEADER_LINES} header lines; not an export "
@@ -145,7 +145,7 @@ def read_header(path):
             if len(raw) > MAX_HEADER_LINE:
                 raise DataFileError(f"{where}: a header line longer than {MAX_HEADER_LINE} characters; "
                                     "not an export of the workbook")
-            line = decode_text(raw, path if number == 1 else where)
+            line = decode_text(raw, path, number)
             if not line.endswith("\n"):
                 raise DataFileError(f"{where}: the file ends inside this header line: it is cut; export it again")
             line = line.rstrip("\r\n")

@@ -248,20 +248,21 @@ def check_regular_file(path, *, max_bytes=MAX_TABLE_BYTES, what="data file"):
     return path
 
 
-def decode_text(raw, path):
-    """UTF-8 text of ``raw`` (a byte-order mark is fine), else DataFileError with the line.
+def decode_text(raw, path, first_line=1):
+    """UTF-8 text of ``raw`` (a byte-order mark is fine), else DataFileError with the line
+    (``raw`` starts on line ``first_line`` of ``path``).
 
     A NUL byte means a binary file (an image, a spreadsheet saved as .xlsx): refused.
     """
     nul = raw.find(b"\0")
     if nul >= 0:
-        line = raw[:nul].count(b"\n") + 1
+        line = raw[:nul].count(b"\n") + first_line
         raise DataFileError(f"{path}, line {line}: a NUL byte: a binary file, not CSV text; "
                             "export the table as CSV (UTF-8)")
     try:
         return raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
-        line = raw[: exc.start].count(b"\n") + 1
+        line = raw[: exc.start].count(b"\n") + first_line
         raise DataFileError(f"{path}, line {line}: not UTF-8 text (byte {raw[exc.start]:#04x}); "
                             "save the file as UTF-8") from None
 

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from crane.params.errors import CraneInputError, check_array, check_positive
+from crane.params.errors import CraneInputError, DataFileError, check_array, check_positive
 from crane.params.table1 import SI_UNITS, TABLE1_CSV, load_table1
 
 #: What each field is, its SI unit (that of its Table 1 symbol) and whether zero is allowed.
@@ -245,7 +245,12 @@ class CraneParameters:
     def from_table1(cls, path=TABLE1_CSV, g=9.81):
         """Table 1 of the paper in SI, with Q = m2*g (the printed Q is not used)."""
         values = load_table1(path, ranges=RANGES)
-        return cls(**{f.name: values[f.name] for f in fields(cls) if f.name != "g"}, g=g)
+        try:
+            return cls(**{f.name: values[f.name] for f in fields(cls) if f.name != "g"}, g=g)
+        except DataFileError:
+            raise
+        except CraneInputError as exc:  # a rule between values (l <= H): the file is what to change
+            raise DataFileError(f"{path}: {exc}; change the table") from None
 
     def with_values(self, **si_values):
         """A copy with fields replaced by SI values (no propagation rules).
