@@ -2,12 +2,14 @@
 
 Every file is written whole or not at all (:mod:`crane.params.files`): nothing a user made is
 overwritten, and a kill or a full disk never leaves a part of a file under its name."""
+import ast
+import math
 from pathlib import Path
 import re
 
-from crane.params.errors import CraneInputError
-from crane.params.files import target_path, write_new, write_unique
-from crane.params.parameters import FIELDS
+from crane.params.errors import CraneInputError, DataFileError
+from crane.params.files import check_regular_file, decode_text, target_path, write_new, write_unique
+from crane.params.parameters import FIELDS, RANGES
 
 
 def safe_path(path, *, overwrite=False, option="path"):
@@ -112,13 +114,6 @@ def read_header(path):
       SI unit exactly (``# c1 = 18`` with the unit missing is refused: a cut line) and within
       :data:`crane.params.parameters.RANGES`.
     """
-    import ast
-    import math
-
-    from crane.params.errors import DataFileError
-    from crane.params.files import check_regular_file, decode_text
-    from crane.params.parameters import RANGES
-
     path = check_regular_file(path, max_bytes=None, what="exported CSV")
     out, first_line = {}, {}
     try:
@@ -161,7 +156,7 @@ def read_header(path):
             if name in out:
                 raise DataFileError(f"{where}: {name} is given twice (first on line {first_line[name]}); "
                                     "keep one line per parameter")
-            out[name] = _header_value(name, text, where, RANGES, ast, math)
+            out[name] = _header_value(name, text, where)
             first_line[name] = number
     present = [n for n in FIELDS if n in out]
     if present:
@@ -172,10 +167,8 @@ def read_header(path):
     return out
 
 
-def _header_value(name, text, where, ranges, ast, math):
+def _header_value(name, text, where):
     """(value, unit) of one header line, checked (see :func:`read_header`)."""
-    from crane.params.errors import DataFileError
-
     if name in FIELDS:
         unit = FIELDS[name][1]
         number, _, written_unit = text.partition(" ")
@@ -188,7 +181,7 @@ def _header_value(name, text, where, ranges, ast, math):
             value = float(number)
         except ValueError:
             raise DataFileError(f"{where}: {name} is not a number: {number!r}") from None
-        low, high = ranges[name]
+        low, high = RANGES[name]
         if not math.isfinite(value) or not low <= value <= high:
             raise DataFileError(f"{where}: {name} = {number} {unit} must be a finite number between "
                                 f"{low:g} and {high:g} {unit}")
