@@ -223,3 +223,51 @@ def test_slider_values_sent_by_the_view_drive_the_figure(lifting):
     assert lifting.sliders["rope_length"].value == 1.3
     assert lifting.result.params.l == pytest.approx(1.3)
     assert lifting.view.frame == before + 1  # three values, one update
+
+
+@pytest.mark.parametrize("content, reason", [
+    ({"kind": "input", "index": 0, "value": int("9" * 401)}, "bad value"),  # once an OverflowError
+    ({"kind": "input", "index": 0, "value": float("inf")}, "bad value"),
+    ({"kind": "input", "index": 0, "value": float("-inf")}, "bad value"),
+    ({"kind": "input", "index": 0, "value": float("nan")}, "bad value"),
+    ({"kind": "input", "index": 0, "value": True}, "bad value"),
+    ({"kind": "input", "index": 0, "value": "1.2"}, "bad value"),
+    ({"kind": "input", "index": 0, "value": None}, "bad value"),
+    ({"kind": "input", "index": 0, "value": [1.2]}, "bad value"),
+    ({"kind": "input", "index": 0}, "bad value"),
+    ({"kind": "input", "index": -1, "value": 1.0}, "bad index"),   # once the last slider
+    ({"kind": "input", "index": 99, "value": 1.0}, "bad index"),
+    ({"kind": "input", "index": 0.0, "value": 1.0}, "bad index"),
+    ({"kind": "input", "index": "0", "value": 1.0}, "bad index"),
+    ({"kind": "input", "index": True, "value": 1.0}, "bad index"),
+    ({"kind": "input", "index": int("9" * 401), "value": 1.0}, "bad index"),
+    ({"kind": "drop tables"}, "unknown kind"),
+    ({}, "unknown kind"),
+    (["not", "a", "dict"], "not a dict"),
+    (None, "not a dict"),
+])
+def test_a_browser_message_that_is_not_a_slider_value_is_ignored_and_counted(lifting, content, reason):
+    before = {name: s.value for name, s in lifting.sliders.items()}
+    frame, ignored = lifting.view.frame, lifting.view.ignored.copy()
+    lifting.view._on_view_msg(lifting.view, content, [])  # never raises
+    assert lifting.view.ignored - ignored == {reason: 1}
+    assert {name: s.value for name, s in lifting.sliders.items()} == before and lifting.view.frame == frame
+
+
+def test_a_browser_value_beyond_a_slider_is_clipped_to_its_range(lifting):
+    ignored = lifting.view.ignored.copy()
+    for name, value, expected in (("rope_length", 1e300, "max"), ("rope_length", -5.0, "min"),
+                                  ("load", 10**30, "max"), ("T", 0, "min")):
+        slider = lifting.sliders[name]
+        index = list(lifting.sliders).index(name)
+        lifting.view._on_view_msg(lifting.view, {"kind": "input", "index": index, "value": value}, [])
+        assert slider.value == getattr(slider, expected), name
+    assert lifting.view.ignored == ignored
+    assert np.isfinite(lifting.result.summary.psi_girder)
+
+
+def test_a_failing_handler_is_counted_not_raised(lifting, monkeypatch):
+    monkeypatch.setattr(lifting.view, "on_input", lambda *_: 1 / 0)
+    ignored = lifting.view.ignored.copy()
+    lifting.view._on_view_msg(lifting.view, {"kind": "input", "index": 0, "value": 1.0}, [])
+    assert lifting.view.ignored - ignored == {"handler failed": 1}

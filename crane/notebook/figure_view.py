@@ -21,7 +21,16 @@ buffers, an item's ``"xy"`` or ``"rgba"`` then holds ``{"$buffer": k}``):
 Browser to kernel: ``{"kind": "resend"}`` when a view starts or missed a frame;
 the kernel answers with a full scene. ``{"kind": "input", "index", "value"}``: a slider
 of ``inputs`` moved (sent at once, as the hand moves it).
+
+What comes from the browser is not trusted (a page's script, a stale view, a hand-made
+message may send anything): a message is used only when it is one of these two, with an
+``index`` that is an int naming a slider of ``inputs`` and a ``value`` that is a finite int
+or float (not a bool, a string, a 401-digit integer, NaN); the owner clips the value to the
+slider's range. Anything else is ignored and counted in :attr:`FigureView.ignored` by its
+reason, never raised: a bad message cannot stop the figure or print a traceback.
 """
+from collections import Counter
+import math
 from pathlib import Path
 import time
 
@@ -64,6 +73,9 @@ class FigureView(anywidget.AnyWidget):
         this scene (the browser writes it into ``data-kernel-ms``).
     patched : int
         Of the items in the last message, how many were sent (all of them in a full scene).
+    ignored : collections.Counter
+        Messages from the browser that were ignored, by reason (``"not a dict"``,
+        ``"unknown kind"``, ``"bad index"``, ``"bad value"``, ``"handler failed"``).
     """
 
     _esm = Path(__file__).with_name("figure_view.js")
@@ -78,7 +90,8 @@ class FigureView(anywidget.AnyWidget):
         super().__init__(**kwargs)
         self.fig = fig
         self.scene, self.frame, self.kernel_ms, self.patched = None, 0, 0.0, 0
-        self.on_input = None  # called with (index, value) of a slider value the view sent
+        self.on_input = None  # called with (index, value) of a slider value the view sent, both checked
+        self.ignored = Counter()
         self._cache = {}  # the artists' and axes' parts of the last scene (figure_scene)
         self.on_msg(self._on_view_msg)
         if send:  # else the owner sends the figure once it has drawn on it
@@ -114,9 +127,49 @@ class FigureView(anywidget.AnyWidget):
                    "height": self.scene["height"], "items": items, "kernel_ms": self.kernel_ms}, buffers)
 
     def _on_view_msg(self, _widget, content, _buffers):
+        """A message from the browser: used when it is well formed, else ignored and counted."""
+        try:
+            reason = self._handle(content)
+        except Exception:  # noqa: BLE001 - nothing the browser sends may raise out of here
+            reason = "handler failed"
+        if reason:
+            self.ignored[reason] += 1
+
+    def _handle(self, content):
+        """Do what the message asks; returns why it was ignored, or None."""
         if not isinstance(content, dict):
-            return
-        if content.get("kind") == "resend" and self.scene is not None:
-            self._send_full()
-        elif content.get("kind") == "input" and self.on_input is not None:
-            self.on_input(content.get("index"), content.get("value"))
+            return "not a dict"
+        kind = content.get("kind")
+        if kind == "resend":
+            if self.scene is not None:
+                self._send_full()
+            return None
+        if kind != "input":
+            return "unknown kind"
+        index, value = content.get("index"), content.get("value")
+        if type(index) is not int or not 0 <= index < len(self.inputs):
+            return "bad index"
+        value = finite_number(value)
+        if value is None:
+            return "bad value"
+        if self.on_input is not None:
+            self.on_input(index, value)
+        return None
+
+
+def finite_number(value):
+    """``float(value)`` for a finite int or float (JSON's numbers), else None: a bool, a string,
+    an int too large for a float, NaN and ±inf are not slider values.
+
+    Examples
+    --------
+    >>> finite_number(1.5), finite_number(2), finite_number(True), finite_number("1"), finite_number(10**400)
+    (1.5, 2.0, None, None, None)
+    """
+    if type(value) not in (int, float):
+        return None
+    try:
+        number = float(value)
+    except OverflowError:
+        return None
+    return number if math.isfinite(number) else None

@@ -224,14 +224,15 @@ class LiveFigure:
         applies a value from the browser (nothing is sent back), and the
         slider's own message that follows carries the same value or a newer one
         (one connection keeps the order), so the figure never steps back.
+
+        ``index`` and ``value`` come checked by the view (:meth:`FigureView._handle`: a slider's
+        index, a finite number); the value is clipped to the slider's range (and rounded for an
+        IntSlider) as ipywidgets would, so no value from the browser leaves the slider's range.
         """
-        try:
-            slider = self._inputs[int(index)]
-            value = float(value)
-        except (IndexError, TypeError, ValueError):
-            return  # not a value of ours
-        if not np.isfinite(value):
-            return
+        slider = self._inputs[index]
+        value = min(max(value, slider.min), slider.max)
+        if isinstance(slider, W.IntSlider):
+            value = int(round(value))
         with slider._lock_property(value=value):
             slider.value = value
 
