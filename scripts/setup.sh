@@ -10,7 +10,9 @@
 #
 # Nothing is run when the venv is already in sync: the stamp $VENV/crane-setup.stamp holds a hash
 # of requirements*.txt, constraints.txt, pyproject.toml and this script, and the mode; pip runs
-# only when it differs (a "test" venv also serves the runtime). pip's output goes to
+# only when it differs (a "test" venv also serves the runtime), or when scripts/check_env.py finds
+# the venv broken (a package missing, at another version than the lock's, or not importable):
+# then the broken packages are reinstalled, or the one command that rebuilds the venv is printed. pip's output goes to
 # $VENV/crane-setup.log; the terminal gets a few lines.
 #
 # Environment:
@@ -124,6 +126,53 @@ if [ "$synced" = 0 ]; then
     pip_logged install -r "$REQ" -c constraints.txt
     # the build backend (setuptools) comes from the lock too
     pip_logged install --no-deps --build-constraint constraints.txt -e .
+  fi
+fi
+
+# --- is the venv whole? ---------------------------------------------------------------------
+# The stamp says the requirement files have not changed; it cannot say the packages are still
+# there (a deleted folder, a pip run cut short, a package upgraded by hand). scripts/check_env.py
+# checks, every run: each requirement and the project installed, at the lock's version (not with
+# CRANE_LATEST=1), its modules found, numpy, scipy, pandas and matplotlib importable. A broken
+# venv is repaired (the broken packages reinstalled from the lock); if that fails, the one
+# command that does it from scratch is printed.
+env_problems() {
+  local lock=()
+  [ "$LATEST" != 1 ] && lock=(--lock constraints.txt)
+  "$VENV/bin/python" scripts/check_env.py "$REQ" "${lock[@]}" --project crane-dynamics 2>&1
+}
+if ! problems=$(env_problems); then
+  echo "setup: $VENV is broken, repairing it:" >&2
+  printf '%s\n' "$problems" | sed 's/\t/: /; s/^/  /' >&2
+  names=$(printf '%s\n' "$problems" | cut -f1 | grep -v '^crane-dynamics$' | grep -E '^[A-Za-z0-9._-]+$' || true)
+  [ "$synced" = 1 ] && : >"$LOG"
+  rm -f "$STAMP"
+  repaired=1
+  if [ -n "$names" ]; then
+    if [ "$LATEST" = 1 ]; then
+      # shellcheck disable=SC2086
+      "$VENV/bin/python" -m pip install --force-reinstall --no-deps $names >>"$LOG" 2>&1 || repaired=0
+    else
+      # shellcheck disable=SC2086
+      "$VENV/bin/python" -m pip install --force-reinstall --no-deps -c constraints.txt $names >>"$LOG" 2>&1 || repaired=0
+    fi
+  fi
+  if [ "$repaired" = 1 ]; then
+    if [ "$LATEST" = 1 ]; then
+      "$VENV/bin/python" -m pip install -r "$REQ" >>"$LOG" 2>&1 || repaired=0
+    else
+      "$VENV/bin/python" -m pip install -r "$REQ" -c constraints.txt >>"$LOG" 2>&1 || repaired=0
+    fi
+    "$VENV/bin/python" -m pip install --no-deps --build-constraint constraints.txt -e . >>"$LOG" 2>&1 || repaired=0
+  fi
+  if [ "$repaired" = 1 ] && problems=$(env_problems); then
+    echo "setup: $VENV repaired"
+    synced=0  # write the stamp again below
+  else
+    echo "setup: could not repair $VENV (log: $LOG):" >&2
+    printf '%s\n' "$problems" | sed 's/\t/: /; s/^/  /' >&2
+    echo "setup: set it up from scratch with: rm -rf $VENV && bash scripts/setup.sh $([ "$MODE" = test ] && echo test)" >&2
+    exit 1
   fi
 fi
 
