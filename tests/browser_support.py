@@ -246,9 +246,7 @@ INIT_SCRIPT = r"""
     window.__craneLastDraw = performance.now();
     if (this.canvas) this.canvas.__craneDrawn = window.__craneLastDraw;
     const st = window.__craneState;
-    if (st && st.up !== null && st.fig === null && st.figEl && st.figEl.contains(this.canvas)) {
-      st.fig = performance.now();
-    }
+    if (st && st.figEl && st.figEl.contains(this.canvas)) st.draws.push(performance.now());
     return draw.apply(this, args);
   };
   document.addEventListener('pointerup', () => {
@@ -258,12 +256,13 @@ INIT_SCRIPT = r"""
 })();
 """
 
-#: Arms a measurement: records readout changes (time, text) after the release
-#: and, for a figure shown as <img> (inline backend), DOM changes of the figure.
+#: Arms a measurement: records readout changes (time, text) and the figure's redraws (a canvas
+#: drawn, or for a figure shown as <img> a DOM change), before and after the release: on a busy
+#: machine the final picture may come before the browser has handled the release.
 ARM_SCRIPT = r"""
 ([readoutEl, figEl]) => {
   if (window.__craneState && window.__craneState.observers) window.__craneState.observers.forEach(o => o.disconnect());
-  const st = {up: null, fig: null, figEl, readout: [], oldText: readoutEl.innerText, observers: []};
+  const st = {up: null, draws: [], figEl, readout: [], oldText: readoutEl.innerText, observers: []};
   const mo = new MutationObserver(() => {
     const text = readoutEl.innerText;
     const last = st.readout.length ? st.readout[st.readout.length - 1][1] : st.oldText;
@@ -272,7 +271,7 @@ ARM_SCRIPT = r"""
   mo.observe(readoutEl, {subtree: true, childList: true, characterData: true});
   st.observers.push(mo);
   if (!figEl.querySelector('canvas')) {
-    const mf = new MutationObserver(() => { if (st.up !== null && st.fig === null) st.fig = performance.now(); });
+    const mf = new MutationObserver(() => st.draws.push(performance.now()));
     mf.observe(figEl, {subtree: true, childList: true, attributes: true});
     st.observers.push(mf);
   }
@@ -487,20 +486,79 @@ def arm(page):
                                page.locator("[data-crane-test=figure]").element_handle()])
 
 
-def wait_measurement(page, timeout_s=30):
-    """Wait until, after the release, both the readout and the figure changed;
-    returns ``{"readout_ms", "figure_ms", "final_text"}`` measured from the release.
+#: Whether the marked live figure shows the picture computed for its sliders as they read now:
+#: the view writes the sliders' values of each scene into ``data-values`` (FigureView.show); the
+#: explorer's sliders are those in the widget box above the figure, in the same order.
+FIGURE_SETTLED_SCRIPT = r"""
+() => {
+  const box = document.querySelector('[data-crane-test=figure]');
+  if (!box || box.dataset.values === undefined) return null;   // not a live figure
+  let explorer = box.parentElement;
+  while (explorer && !explorer.querySelector('.widget-slider')) explorer = explorer.parentElement;
+  if (!explorer) return null;
+  const shown = JSON.parse(box.dataset.values);
+  const readouts = [...explorer.querySelectorAll('.widget-slider')].filter(s => !s.closest('.crane-figure'))
+      .map(s => s.querySelector('.widget-readout')).filter(r => r).map(r => r.textContent.trim());
+  if (readouts.length !== shown.length) return {ok: false, shown, readouts};
+  const ok = readouts.every((text, k) => {
+    const decimals = (text.split('.')[1] || '').length;
+    return Math.abs(parseFloat(text) - shown[k]) <= 0.5 * Math.pow(10, -decimals) + 1e-9;
+  });
+  return {ok, shown, readouts};
+}
+"""
 
-    The readout time is that of the first appearance of the readout's final text
-    (read after a short quiet period), the figure time that of its first redraw.
+
+def figure_settled(page):
+    """True when the marked live figure shows its sliders' values as they read (None: not a live figure)."""
+    state = page.evaluate(FIGURE_SETTLED_SCRIPT)
+    return None if state is None else bool(state["ok"])
+
+
+def wait_figure_settled(page, timeout_s=120, stable_s=0.3):
+    """Wait for a state, not an event: the marked live figure shows the picture for its sliders'
+    values as the page reads them, and still does ``stable_s`` later (no value in flight). A busy
+    machine only makes it take longer; for a figure that is not live (no ``data-values``) it
+    waits until the figure has not been redrawn for ``stable_s``."""
+    def settled():
+        if figure_settled(page) is None:
+            return page.evaluate("(q) => performance.now() - (window.__craneLastDraw || 0) > q", stable_s * 1000)
+        if not figure_settled(page):
+            return False
+        time.sleep(stable_s)
+        return figure_settled(page)
+
+    last = {}
+    try:
+        poll(settled, timeout_s, "the figure to show its sliders' values", 0.05)
+    except AssertionError as e:
+        last = page.evaluate(FIGURE_SETTLED_SCRIPT)
+        raise AssertionError(f"{e}; last look: {last}") from None
+
+
+def wait_measurement(page, settled, timeout_s=120):
+    """Wait, after a drag, for the state in which the page shows the new values, then report how
+    long it took; returns ``{"readout_ms", "figure_ms", "final_text"}``.
+
+    ``settled(text)`` says whether a readout text is the right one for the slider's value now
+    (the package's number). The wait is on states: the live figure shows its sliders' values
+    (:func:`wait_figure_settled`) and the readout text is settled and stays so; events that
+    may come before the browser handles the release (the view sends values as the hand moves)
+    cannot be missed. The times are reports only, from the release to the first appearance of
+    the final text and to the last redraw of the figure (0 when they came before the release).
     """
-    page.wait_for_function("() => { const s = window.__craneState; return s && s.up !== null && s.fig !== null"
-                           " && s.readout.length > 0; }", timeout=timeout_s * 1000, polling=20)
-    time.sleep(0.15)  # let a second readout update (if any) arrive
-    st = page.evaluate("() => { const s = window.__craneState; return {up: s.up, fig: s.fig, readout: s.readout}; }")
-    final = st["readout"][-1][1]
-    t_final = next(t for t, text in st["readout"] if text == final)
-    return {"readout_ms": t_final - st["up"], "figure_ms": st["fig"] - st["up"], "final_text": final}
+    wait_figure_settled(page, timeout_s)
+    poll(lambda: settled(readout_text(page)), timeout_s, "the readout to show the package's value", 0.05)
+    time.sleep(0.15)  # a second readout update (if any) arrives
+    final = readout_text(page)
+    assert settled(final), f"the readout changed again to a wrong value: {final!r}"
+    st = page.evaluate("() => { const s = window.__craneState; return {up: s.up, draws: s.draws,"
+                       " readout: s.readout}; }")
+    up = st["up"] if st["up"] is not None else 0.0
+    t_final = next((t for t, text in st["readout"] if text.strip() == final.strip()), up)
+    t_fig = st["draws"][-1] if st["draws"] else up
+    return {"readout_ms": max(t_final - up, 0.0), "figure_ms": max(t_fig - up, 0.0), "final_text": final,
+            "figure_redraws": len(st["draws"]), "release_seen": st["up"] is not None}
 
 
 def element_png(page, selector):

@@ -15,6 +15,9 @@ each drag the test asserts what a student sees:
   its time to within a pixel;
 - no error reaches the browser's console.
 
+After each drag the test waits for a state, not an event: the figure shows the picture computed
+for the sliders' values as the page reads them (the view writes each scene's values into
+``data-values``), so a busy machine makes it slower, never wrong.
 The latency of each drag (last input to the final picture) is written to
 ``test-output/browser/drag_<notebook>.json``, not asserted (a loaded CI
 machine must not fail the test). Run with ``pytest -m browser``.
@@ -144,12 +147,14 @@ def test_every_slider_moves_its_figure(jupyterlab, browser, notebook, out_dir):
                 value_before = B.slider_value(page)[0]
                 B.arm_frames(page)
                 B.drag_slider_to(page, fraction)
+                B.wait_figure_settled(page)  # a state: the figure shows the sliders as they read
                 stats = B.frame_stats(B.frames_quiet(page), before)
                 if B.slider_value(page)[0] != value_before:
                     assert stats["final_hash"] != before, f"{label}: dragged, but the figure did not change"
                 row["quick_ms"].append(stats["final_ms"])
             B.arm_frames(page)
             B.slow_drag_to(page, 0.1 if fraction > 0.5 else 0.9)
+            B.wait_figure_settled(page)
             slow = B.frame_stats(B.frames_quiet(page), None)
             assert slow["repaints"] >= 3, f"{label}: {slow['repaints']} new pictures during a 1 s drag"
             row.update(slow_repaints=slow["repaints"], settle_ms=slow["final_ms"])

@@ -417,6 +417,7 @@ function render({model, el}) {
     box.dataset.frame = String(scene.frame);
     box.dataset.paintMs = (performance.now() - start).toFixed(1);
     box.dataset.kernelMs = Number(scene.kernel_ms || 0).toFixed(1);
+    box.dataset.values = JSON.stringify(scene.values || []);  // the sliders' values it was computed for
     box.__craneScene = scene;  // what is painted, for the tests that read the figure
     const ctx = canvas.getContext('2d');
     ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -436,7 +437,7 @@ function render({model, el}) {
     if (!msg || !msg.kind) return;
     if (msg.kind === 'full') {
       scene = {frame: msg.frame, width: msg.width, height: msg.height, kernel_ms: msg.kernel_ms,
-               items: unpack(msg.items, buffers)};
+               values: msg.values, items: unpack(msg.items, buffers)};
     } else if (msg.kind === 'patch') {
       if (!scene || scene.frame !== msg.base || scene.items.length !== msg.n) {
         model.send({kind: 'resend'});  // missed a frame: ask for all of it
@@ -444,7 +445,7 @@ function render({model, el}) {
       }
       const items = scene.items.slice();
       unpack(msg.items, buffers).forEach((item, j) => { items[msg.index[j]] = item; });
-      scene = {...scene, frame: msg.frame, kernel_ms: msg.kernel_ms, items};
+      scene = {...scene, frame: msg.frame, kernel_ms: msg.kernel_ms, values: msg.values, items};
     } else {
       return;
     }

@@ -13,10 +13,13 @@ widget, nothing is fetched.
 The messages, kernel to browser (custom widget messages; arrays as binary
 buffers, an item's ``"xy"`` or ``"rgba"`` then holds ``{"$buffer": k}``):
 
-- ``{"kind": "full", "frame", "width", "height", "items", "kernel_ms"}``: the whole scene;
-- ``{"kind": "patch", "frame", "base", "n", "index", "items", "kernel_ms"}``:
+- ``{"kind": "full", "frame", "width", "height", "items", "kernel_ms", "values"}``: the whole scene;
+- ``{"kind": "patch", "frame", "base", "n", "index", "items", "kernel_ms", "values"}``:
   ``items[j]`` replaces item ``index[j]`` of the scene of frame ``base``,
   which has ``n`` items.
+
+``values`` are the values of the sliders of ``inputs`` the scene was computed for (the view
+writes them into ``data-values``).
 
 Browser to kernel: ``{"kind": "resend"}`` when a view starts or missed a frame;
 the kernel answers with a full scene. ``{"kind": "input", "index", "value"}``: a slider
@@ -90,6 +93,7 @@ class FigureView(anywidget.AnyWidget):
         super().__init__(**kwargs)
         self.fig = fig
         self.scene, self.frame, self.kernel_ms, self.patched = None, 0, 0.0, 0
+        self.values = []  # the inputs' values of the last scene sent
         self.on_input = None  # called with (index, value) of a slider value the view sent, both checked
         self.ignored = Counter()
         self._cache = {}  # the artists' and axes' parts of the last scene (figure_scene)
@@ -97,18 +101,22 @@ class FigureView(anywidget.AnyWidget):
         if send:  # else the owner sends the figure once it has drawn on it
             self.show()
 
-    def show(self, since=None):
+    def show(self, since=None, values=None):
         """Send the figure as it is now (what changed, or all of it); returns the scene.
 
         ``since``: the ``time.perf_counter()`` at which the change began, for ``kernel_ms``.
+        ``values``: the values of the sliders of ``inputs`` the figure was computed for; the
+        browser writes them into the figure's ``data-values``, so that a page (a test) can wait
+        until the figure shows the sliders as they read, a state, not an event.
         """
         start = time.perf_counter() if since is None else since
         old, scene = self.scene, figure_scene(self.fig, self._cache)
         self.scene, self.kernel_ms = scene, 1e3 * (time.perf_counter() - start)
+        self.values = [float(v) for v in values] if values is not None else []
         self.frame += 1
         if not self.first_scene:  # the first one goes as the widget's state
             self.patched = len(scene["items"])
-            self.first_scene = {**scene, "frame": self.frame, "kernel_ms": self.kernel_ms}
+            self.first_scene = {**scene, "frame": self.frame, "kernel_ms": self.kernel_ms, "values": self.values}
         elif (old is None or len(old["items"]) != len(scene["items"])
               or (old["width"], old["height"]) != (scene["width"], scene["height"])):
             self._send_full()
@@ -117,14 +125,15 @@ class FigureView(anywidget.AnyWidget):
             items, buffers = pack([scene["items"][k] for k in index])
             self.patched = len(index)
             self.send({"kind": "patch", "frame": self.frame, "base": self.frame - 1, "n": len(scene["items"]),
-                       "index": index, "items": items, "kernel_ms": self.kernel_ms}, buffers)
+                       "index": index, "items": items, "kernel_ms": self.kernel_ms, "values": self.values}, buffers)
         return scene
 
     def _send_full(self):
         items, buffers = pack(self.scene["items"])
         self.patched = len(items)
         self.send({"kind": "full", "frame": self.frame, "width": self.scene["width"],
-                   "height": self.scene["height"], "items": items, "kernel_ms": self.kernel_ms}, buffers)
+                   "height": self.scene["height"], "items": items, "kernel_ms": self.kernel_ms,
+                   "values": self.values}, buffers)
 
     def _on_view_msg(self, _widget, content, _buffers):
         """A message from the browser: used when it is well formed, else ignored and counted."""

@@ -270,7 +270,7 @@ class LiveFigure:
 
     def redraw(self, since=None):
         """Send the figure as it is now to the browser (:meth:`FigureView.show`)."""
-        self.view.show(since=since)
+        self.view.show(since=since, values=[s.value for s in self._inputs])
 
     def set(self, **values):
         """Set slider values (screen units) as a student would; returns self."""
