@@ -36,6 +36,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 
 import browser_support as B  # noqa: E402
+from crane.params.files import write_new  # noqa: E402
 
 FRACTIONS = (0.62, 0.30, 0.85, 0.15, 0.50, 0.72, 0.40, 0.93, 0.22, 0.58)
 LECTURE_TEMPLATE = ROOT / "share" / "jupyter" / "voila" / "templates" / "lecture"
@@ -146,7 +147,8 @@ def run(app="lab", notebooks=("06", "07"), drags=6, only=None, out=ROOT / "test-
                         wait_canvases(page, timeout_s=180)
                         results[name] = run_page(page, drags, only)
                         page.close()
-    (out / f"drag_latency_{app}.json").write_text(json.dumps(results, indent=2))
+    text = json.dumps(results, indent=2)
+    write_new(out / f"drag_latency_{app}.json", lambda handle: handle.write(text), overwrite=True)  # whole or not at all
     return {"app": app, "results": results, "table": table(results)}
 
 
