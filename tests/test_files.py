@@ -175,6 +175,7 @@ CHILD = textwrap.dedent("""
     import sys, time
     from crane.params.files import write_new
     def write(handle):
+        print("writing", flush=True)
         for k in range(200):
             handle.write(b"%06d" % k * 5000 + b"\\n")
             time.sleep(0.002)
@@ -186,8 +187,9 @@ WHOLE = b"".join(b"%06d" % k * 5000 + b"\n" for k in range(200))
 
 @pytest.mark.parametrize("overwrite", [False, True])
 def test_a_kill_at_random_moments_leaves_a_whole_file_or_nothing(tmp_path, overwrite):
-    """kill -9 of a writer at 12 random moments of its 0.4-1 s; the name then holds nothing (or
-    the old file, with overwrite), or the whole new file, never a part."""
+    """kill -9 of a writer at 12 random moments from the start of its writing (0.4 s or more) to
+    0.6 s later; the name then holds nothing (or the old file, with overwrite), or the whole new
+    file, never a part."""
     rng = random.Random(20)
     path = tmp_path / "big.csv"
     old = b"the file before\n"
@@ -199,7 +201,8 @@ def test_a_kill_at_random_moments_leaves_a_whole_file_or_nothing(tmp_path, overw
             path.unlink(missing_ok=True)
         child = subprocess.Popen([sys.executable, "-c", CHILD, str(path), "1" if overwrite else "0"],
                                  env=ENV, stdout=subprocess.PIPE)
-        time.sleep(rng.uniform(0.0, 1.2))
+        assert child.stdout.readline() == b"writing\n"  # a state, not a guess of the start-up time
+        time.sleep(rng.uniform(0.0, 0.6))  # the writing takes 0.4 s or more
         child.send_signal(signal.SIGKILL)
         child.wait()
         content = path.read_bytes() if path.exists() else None
