@@ -121,7 +121,18 @@ header = f"""\
 # Refresh: bash scripts/lock.sh (fresh venvs of the ranges, the suite in each, this file rewritten).
 # The newest versions the ranges allow, beside this lock: bash scripts/test.sh --latest.
 """
-with open("constraints.txt", "w") as f:
-    f.write(header + "\n".join(lines) + "\n")
+# whole or not at all (as crane.params.files writes): a lock cut short would be installed as it is
+import tempfile
+fd, tmp = tempfile.mkstemp(dir=".", prefix=".constraints.txt.", suffix=".part")
+try:
+    with os.fdopen(fd, "w") as f:
+        f.write(header + "\n".join(lines) + "\n")
+        f.flush()
+        os.fsync(f.fileno())
+    os.chmod(tmp, 0o644)
+    os.replace(tmp, "constraints.txt")
+except BaseException:
+    os.unlink(tmp)
+    raise
 print(f"lock: constraints.txt written, {len(lines)} pins for Python {', '.join(pys)}")
 EOF
