@@ -965,11 +965,19 @@ def current_frame_hash(page):
       return h; }""")
 
 
+def goto(page, url, timeout_s=240):
+    """Open ``url``; return once the server has answered (``commit``), not at the page's load
+    event. A Voila page loads only after its notebook has run (notebook 08's maps: 30 s and more
+    on a busy machine), longer than any fixed wait for an event; what a test needs is then waited
+    for as a state (a figure there, a slider marked), with a timeout of its own."""
+    page.goto(url, wait_until="commit", timeout=timeout_s * 1000)
+
+
 def open_in_lab(page, server, notebook):
     """Open ``notebook`` in JupyterLab, Run All Cells, and wait for the kernel to be idle."""
     # a workspace of its own: JupyterLab restores no tab of an earlier page on the same server
-    page.goto(f"{server.base}/lab/workspaces/{secrets.token_hex(4)}/tree/{notebook}?token={server.token}")
-    page.locator(".jp-NotebookPanel:not(.lm-mod-hidden)").first.wait_for(timeout=60_000)
+    goto(page, f"{server.base}/lab/workspaces/{secrets.token_hex(4)}/tree/{notebook}?token={server.token}")
+    page.locator(".jp-NotebookPanel:not(.lm-mod-hidden)").first.wait_for(timeout=240_000)
     run_all_cells(page)
     wait_kernel_idle(page, timeout_s=180)
 

@@ -173,8 +173,8 @@ def report(app, moves, out_dir, **extra):
 # -- tests -----------------------------------------------------------------------
 def test_jupyterlab_slider_drag_updates_readout_and_figure(jupyterlab, page, out_dir):
     t0 = time.monotonic()
-    page.goto(f"{jupyterlab.base}/lab/tree/{NOTEBOOK}?token={jupyterlab.token}")
-    page.locator(".jp-NotebookPanel").first.wait_for(timeout=60_000)
+    B.goto(page, f"{jupyterlab.base}/lab/tree/{NOTEBOOK}?token={jupyterlab.token}")
+    page.locator(".jp-NotebookPanel").first.wait_for(timeout=240_000)
     B.run_all_cells(page)
     B.mark_widgets(page, SLIDER)
     B.wait_kernel_idle(page)
@@ -193,8 +193,8 @@ def test_jupyterlab_slider_drag_updates_readout_and_figure(jupyterlab, page, out
 
 def test_voila_slider_drag_updates_readout_and_figure(voila, page, out_dir):
     t0 = time.monotonic()
-    page.goto(f"{voila.base}/")
-    B.mark_widgets(page, SLIDER, timeout_s=90)
+    B.goto(page, f"{voila.base}/")
+    B.mark_widgets(page, SLIDER, timeout_s=240)
     ready_s = time.monotonic() - t0
     code = ".jp-CodeCell .jp-InputArea, .jp-InputArea-editor, .cm-editor, .CodeMirror"
     assert page.locator(code).count() == 0, "the Voila page shows code"
@@ -248,8 +248,8 @@ def test_lecture_page_speed_slider_shows_the_codes_factors(lecture, page, out_di
     from crane.analysis.standards import fem1001_psi
 
     page.set_viewport_size(B.LECTURE_SCREEN)  # a projector
-    page.goto(f"{lecture.base}/")
-    B.poll(lambda: page.evaluate(MARK_SPEED, SPEED_SLIDER), 120, "the speed slider and its readout", 0.3)
+    B.goto(page, f"{lecture.base}/")
+    B.poll(lambda: page.evaluate(MARK_SPEED, SPEED_SLIDER), 240, "the speed slider and its readout", 0.3)
     code = ".jp-CodeCell .jp-InputArea, .jp-InputArea-editor, .cm-editor, .CodeMirror"
     assert page.locator(code).count() == 0, "the lecture page shows code"
     fonts_px = page.evaluate(FONT_SIZES)

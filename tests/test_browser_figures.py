@@ -146,8 +146,8 @@ def test_jupyterlab_shows_every_figure(name, jupyterlab, lab_browser, expected, 
     _watch(page)
     try:
         workspace = f"crane-{name[:2]}"  # a fresh workspace: only this notebook open, the file browser shown
-        page.goto(f"{jupyterlab.base}/lab/workspaces/{workspace}/tree/{name}?reset&token={jupyterlab.token}")
-        page.locator(".jp-NotebookPanel:visible").first.wait_for(timeout=60_000)
+        B.goto(page, f"{jupyterlab.base}/lab/workspaces/{workspace}/tree/{name}?reset&token={jupyterlab.token}")
+        page.locator(".jp-NotebookPanel:visible").first.wait_for(timeout=240_000)
         assert page.locator(".jp-FileBrowser:visible").count(), "the file browser is not open"
         B.run_all_cells(page)
         B.wait_kernel_idle(page, timeout_s=180)
@@ -168,9 +168,9 @@ def test_lecture_page_shows_every_figure(name, workbook, lecture_browser, expect
         page = lecture_browser.new_page()
         _watch(page)
         try:
-            page.goto(f"{server.base}/")
+            B.goto(page, f"{server.base}/")
             B.poll(lambda: page.evaluate("() => !!document.querySelector('.jupyter-matplotlib-canvas-div, .crane-figure')"),
-                   180, "the first figure on the lecture page", 0.3)
+                   300, "the first figure on the lecture page", 0.3)
             B.poll(lambda: page.locator(".jupyter-matplotlib-canvas-div, .crane-figure").count() >= want["count"], 120,
                    f"{want['count']} figures on the lecture page", 0.5)
             figures, problems = _check_page(page, want, out_dir, f"lecture_{name[:2]}", lecture=True)
