@@ -168,7 +168,7 @@ def test_lecture_page_shows_every_figure(name, workbook, lecture_browser, expect
         page = lecture_browser.new_page()
         _watch(page)
         try:
-            B.goto(page, f"{server.base}/")
+            B.goto(page, f"{server.base}/")  # not the load event: the page loads once the notebook ran
             B.poll(lambda: page.evaluate("() => !!document.querySelector('.jupyter-matplotlib-canvas-div, .crane-figure')"),
                    300, "the first figure on the lecture page", 0.3)
             B.poll(lambda: page.locator(".jupyter-matplotlib-canvas-div, .crane-figure").count() >= want["count"], 120,

@@ -19,7 +19,7 @@ from hypothesis import HealthCheck, assume, event, given, settings, strategies a
 from crane.analysis import standards as std
 from crane.figures.exports import export_figure, header_line, read_header
 from crane.params.errors import DataFileError
-from crane.params.parameters import FIELDS, RANGES, CraneParameters
+from crane.params.parameters import BEAM_FIELDS, FIELDS, RANGES, CraneParameters
 from crane.params.table1 import TABLE1_CSV, load_table1
 
 TABLE1_TEXT = Path(TABLE1_CSV).read_text(encoding="utf-8")
@@ -46,16 +46,18 @@ def export_text(params=None, title="lifting_T1.5s"):
     ("# run\n# c1 = 18\n", "line 2: c1 needs its unit 'N/m', got no unit"),          # cut inside a value
     ("# run\n# c1 = 1890000.0 N/", "line 2: the file ends inside this header line"),  # cut inside a unit
     ("# run\n#  = 5\nt_s\n", "line 2: no parameter name ''"),                          # once a ValueError
-    ("# run\n# zeta = 1e999\nt_s\n", "line 2: zeta must be a finite number, got '1e999'"),  # once inf
-    ("# run\n# zeta = nan\nt_s\n", "line 2: zeta must be a finite number, got 'nan'"),      # once nan
-    ("# run\n# zeta = " + "9" * 401 + "\nt_s\n", "line 2: zeta must be a finite number"),
+    ("# run\n# rule = 1e999\nt_s\n", "line 2: rule must be a finite number, got '1e999'"),  # once inf
+    ("# run\n# rule = nan\nt_s\n", "line 2: rule must be a finite number, got 'nan'"),      # once nan
+    ("# run\n# rule = " + "9" * 401 + "\nt_s\n", "line 2: rule must be a finite number"),
     ("# run\n# m2 = 250.0 g\nt_s\n", "line 2: m2 needs its unit 'kg', got unit 'g'"),
+    ("# run\n# zeta = 0.7\nt_s\n", "line 2: zeta needs its unit '-', got no unit"),      # a beam's
+    ("# run\n# modes = 900 -\nt_s\n", "modes = 900 - must be a finite number between 1 and 64 -"),
     ("# run\n# m2 = -250.0 kg\nt_s\n", "m2 = -250.0 kg must be a finite number between 1 and 1e+06 kg"),
-    ("# run\n# zeta = 0.7\n# zeta = 0.8\nt_s\n", "line 3: zeta is given twice (first on line 2)"),
-    ("# run\n# zeta = 0.7\n", "line 3: the file ends after its header, without the time series"),
+    ("# run\n# rule = 0.7\n# rule = 0.8\nt_s\n", "line 3: rule is given twice (first on line 2)"),
+    ("# run\n# rule = 0.7\n", "line 3: the file ends after its header, without the time series"),
     ("# run\n# m2 = 250.0 kg\nt_s\n", "the header lacks the parameter(s) m1, m3_lifting"),
     ("# run\n# just a remark\nt_s\n", "line 2: not a '# name = value unit' line"),
-    ("# run\n# zeta = (1, 2)\nt_s\n", "line 2: zeta must be a number, a quoted text"),
+    ("# run\n# rule = (1, 2)\nt_s\n", "line 2: rule must be a number, a quoted text"),
     ("", "the file is empty"),
 ])
 def test_read_header_refuses_with_file_and_line(tmp_path, text, words):
@@ -83,11 +85,13 @@ def test_read_header_refuses_what_is_not_a_text_file(tmp_path):
 
 
 def test_read_header_reads_an_export_with_a_bom_and_crlf(tmp_path):
-    text = export_text({**P.as_dict(), "variant": "paper", "zeta": 0.7, "n": 3, "flag": True, "none": None})
+    text = export_text({**P.as_dict(), "variant": "paper", "rule": 0.7, "n": 3, "flag": True, "none": None})
     path = header_file(tmp_path, ("\ufeff" + text).replace("\n", "\r\n"))
     head = read_header(path)
     assert head["m2"] == (250.0, "kg") and head["variant"] == ("paper", "")
-    assert head["zeta"] == (0.7, "") and head["n"] == (3, "") and head["flag"] == (True, "")
+    assert read_header(header_file(tmp_path, export_text({**P.as_dict(), "modes": 8, "zeta": 0.02}), "beam.csv"))[
+        "modes"] == (8, "-")
+    assert head["rule"] == (0.7, "") and head["n"] == (3, "") and head["flag"] == (True, "")
     assert head["none"] == (None, "")
 
 
@@ -101,7 +105,7 @@ def in_range(name):
 
 parameters = st.fixed_dictionaries({name: in_range(name) for name in FIELDS})
 extras = st.dictionaries(
-    st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True).filter(lambda n: n not in FIELDS),
+    st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True).filter(lambda n: n not in FIELDS and n not in BEAM_FIELDS),
     st.one_of(st.text(max_size=20), st.integers(-10**6, 10**6), st.booleans(), st.none(),
               st.floats(allow_nan=False, allow_infinity=False)),
     max_size=4)

@@ -9,7 +9,7 @@ import re
 
 from crane.params.errors import CraneInputError, DataFileError
 from crane.params.files import check_regular_file, decode_text, target_path, write_new, write_unique
-from crane.params.parameters import FIELDS, RANGES
+from crane.params.parameters import BEAM_FIELDS, FIELDS, RANGES
 
 
 def safe_path(path, *, overwrite=False, option="path"):
@@ -81,8 +81,9 @@ def header_value(value):
 
 def header_line(name, value):
     """``# name = value unit``: the unit of a parameter field from
-    :data:`crane.params.parameters.FIELDS` (none for other names)."""
-    unit = FIELDS[name][1] if name in FIELDS and not isinstance(value, str) else ""
+    :data:`crane.params.parameters.FIELDS` or of a beam's from ``BEAM_FIELDS`` (none for other names)."""
+    known = FIELDS.get(name) or BEAM_FIELDS.get(name)
+    unit = known[1] if known and not isinstance(value, str) else ""
     return f"# {name} = {header_value(value)}" + (f" {unit}" if unit else "")
 
 
@@ -110,9 +111,10 @@ def read_header(path):
       :data:`MAX_HEADER_LINE` characters; the header ends with a complete line and the time
       series' column line follows (a file cut inside the header is refused, not read short);
       when a parameter of :data:`crane.params.parameters.FIELDS` is there, all are;
-    - each value: finite (``nan``, ``inf``, ``1e999`` refused); a parameter of ``FIELDS`` in its
-      SI unit exactly (``# c1 = 18`` with the unit missing is refused: a cut line) and within
-      :data:`crane.params.parameters.RANGES`.
+    - each value: finite (``nan``, ``inf``, ``1e999`` refused); a parameter of ``FIELDS`` or of
+      a beam (``BEAM_FIELDS``) in its SI unit exactly (``# c1 = 18`` with the unit missing is
+      refused: a cut line) and within :data:`crane.params.parameters.RANGES` (a beam's integer,
+      ``modes``, comes back as an int).
     """
     path = check_regular_file(path, max_bytes=None, what="exported CSV")
     out, first_line = {}, {}
@@ -167,20 +169,26 @@ def read_header(path):
     return out
 
 
+def _short(text, n=40):
+    """``repr`` of a text for a message, at most about ``n`` characters."""
+    return repr(text if len(text) <= n else text[:n] + "...")
+
+
 def _header_value(name, text, where):
     """(value, unit) of one header line, checked (see :func:`read_header`)."""
-    if name in FIELDS:
-        unit = FIELDS[name][1]
+    known = FIELDS.get(name) or BEAM_FIELDS.get(name)
+    if known:
+        unit = known[1]
         number, _, written_unit = text.partition(" ")
         written_unit = written_unit.strip()
         if written_unit != unit:
             got = f"unit {written_unit!r}" if written_unit else "no unit"
-            raise DataFileError(f"{where}: {name} needs its unit {unit!r}, got {got} in {text!r}; "
+            raise DataFileError(f"{where}: {name} needs its unit {unit!r}, got {got} in {_short(text)}; "
                                 f"write it as '# {name} = VALUE {unit}' (a line cut short?)")
         try:
-            value = float(number)
+            value = int(number) if name not in FIELDS and re.fullmatch(r"[-+]?\d{1,18}", number) else float(number)
         except ValueError:
-            raise DataFileError(f"{where}: {name} is not a number: {number!r}") from None
+            raise DataFileError(f"{where}: {name} is not a number: {_short(number)}") from None
         low, high = RANGES[name]
         if not math.isfinite(value) or not low <= value <= high:
             raise DataFileError(f"{where}: {name} = {number} {unit} must be a finite number between "
@@ -196,19 +204,19 @@ def _header_value(name, text, where):
         if isinstance(value, (int, float)) and abs(value) <= 1.7976931348623157e308 and math.isfinite(value):
             return value, ""
         if isinstance(value, (int, float)):
-            raise DataFileError(f"{where}: {name} must be a finite number, got {text!r}")
-        raise DataFileError(f"{where}: {name} must be a number, a quoted text, True, False or None, got {text!r}")
+            raise DataFileError(f"{where}: {name} must be a finite number, got {_short(text)}")
+        raise DataFileError(f"{where}: {name} must be a number, a quoted text, True, False or None, got {_short(text)}")
     number, _, unit = text.partition(" ")
     unit = unit.strip()
     try:
         value = float(number)
     except ValueError:
         raise DataFileError(f"{where}: {name} must be a number (with a unit), a quoted text, True, False or "
-                            f"None, got {text!r}") from None
+                            f"None, got {_short(text)}") from None
     if not math.isfinite(value):
-        raise DataFileError(f"{where}: {name} must be a finite number, got {text!r}")
+        raise DataFileError(f"{where}: {name} must be a finite number, got {_short(text)}")
     if not unit or not unit.isprintable():
-        raise DataFileError(f"{where}: {name}: a bad unit in {text!r}")
+        raise DataFileError(f"{where}: {name}: a bad unit in {_short(text)}")
     return value, unit
 
 
