@@ -13,15 +13,27 @@ widget, nothing is fetched.
 The messages, kernel to browser (custom widget messages; arrays as binary
 buffers, an item's ``"xy"`` or ``"rgba"`` then holds ``{"$buffer": k}``):
 
-- ``{"kind": "full", "frame", "width", "height", "items", "kernel_ms"}``: the whole scene;
-- ``{"kind": "patch", "frame", "base", "n", "index", "items", "kernel_ms"}``:
+- ``{"kind": "full", "frame", "width", "height", "items", "kernel_ms", "values"}``: the whole scene;
+- ``{"kind": "patch", "frame", "base", "n", "index", "items", "kernel_ms", "values"}``:
   ``items[j]`` replaces item ``index[j]`` of the scene of frame ``base``,
   which has ``n`` items.
+
+``values`` are the values of the sliders of ``inputs`` the scene was computed for (the view
+writes them into ``data-values``).
 
 Browser to kernel: ``{"kind": "resend"}`` when a view starts or missed a frame;
 the kernel answers with a full scene. ``{"kind": "input", "index", "value"}``: a slider
 of ``inputs`` moved (sent at once, as the hand moves it).
+
+What comes from the browser is not trusted (a page's script, a stale view, a hand-made
+message may send anything): a message is used only when it is one of these two, with an
+``index`` that is an int naming a slider of ``inputs`` and a ``value`` that is a finite int
+or float (not a bool, a string, a 401-digit integer, NaN); the owner clips the value to the
+slider's range. Anything else is ignored and counted in :attr:`FigureView.ignored` by its
+reason, never raised: a bad message cannot stop the figure or print a traceback.
 """
+from collections import Counter
+import math
 from pathlib import Path
 import time
 
@@ -64,6 +76,9 @@ class FigureView(anywidget.AnyWidget):
         this scene (the browser writes it into ``data-kernel-ms``).
     patched : int
         Of the items in the last message, how many were sent (all of them in a full scene).
+    ignored : collections.Counter
+        Messages from the browser that were ignored, by reason (``"not a dict"``,
+        ``"unknown kind"``, ``"bad index"``, ``"bad value"``, ``"handler failed"``).
     """
 
     _esm = Path(__file__).with_name("figure_view.js")
@@ -78,24 +93,30 @@ class FigureView(anywidget.AnyWidget):
         super().__init__(**kwargs)
         self.fig = fig
         self.scene, self.frame, self.kernel_ms, self.patched = None, 0, 0.0, 0
-        self.on_input = None  # called with (index, value) of a slider value the view sent
+        self.values = []  # the inputs' values of the last scene sent
+        self.on_input = None  # called with (index, value) of a slider value the view sent, both checked
+        self.ignored = Counter()
         self._cache = {}  # the artists' and axes' parts of the last scene (figure_scene)
         self.on_msg(self._on_view_msg)
         if send:  # else the owner sends the figure once it has drawn on it
             self.show()
 
-    def show(self, since=None):
+    def show(self, since=None, values=None):
         """Send the figure as it is now (what changed, or all of it); returns the scene.
 
         ``since``: the ``time.perf_counter()`` at which the change began, for ``kernel_ms``.
+        ``values``: the values of the sliders of ``inputs`` the figure was computed for; the
+        browser writes them into the figure's ``data-values``, so that a page (a test) can wait
+        until the figure shows the sliders as they read, a state, not an event.
         """
         start = time.perf_counter() if since is None else since
         old, scene = self.scene, figure_scene(self.fig, self._cache)
         self.scene, self.kernel_ms = scene, 1e3 * (time.perf_counter() - start)
+        self.values = [float(v) for v in values] if values is not None else []
         self.frame += 1
         if not self.first_scene:  # the first one goes as the widget's state
             self.patched = len(scene["items"])
-            self.first_scene = {**scene, "frame": self.frame, "kernel_ms": self.kernel_ms}
+            self.first_scene = {**scene, "frame": self.frame, "kernel_ms": self.kernel_ms, "values": self.values}
         elif (old is None or len(old["items"]) != len(scene["items"])
               or (old["width"], old["height"]) != (scene["width"], scene["height"])):
             self._send_full()
@@ -104,19 +125,60 @@ class FigureView(anywidget.AnyWidget):
             items, buffers = pack([scene["items"][k] for k in index])
             self.patched = len(index)
             self.send({"kind": "patch", "frame": self.frame, "base": self.frame - 1, "n": len(scene["items"]),
-                       "index": index, "items": items, "kernel_ms": self.kernel_ms}, buffers)
+                       "index": index, "items": items, "kernel_ms": self.kernel_ms, "values": self.values}, buffers)
         return scene
 
     def _send_full(self):
         items, buffers = pack(self.scene["items"])
         self.patched = len(items)
         self.send({"kind": "full", "frame": self.frame, "width": self.scene["width"],
-                   "height": self.scene["height"], "items": items, "kernel_ms": self.kernel_ms}, buffers)
+                   "height": self.scene["height"], "items": items, "kernel_ms": self.kernel_ms,
+                   "values": self.values}, buffers)
 
     def _on_view_msg(self, _widget, content, _buffers):
+        """A message from the browser: used when it is well formed, else ignored and counted."""
+        try:
+            reason = self._handle(content)
+        except Exception:  # noqa: BLE001 - nothing the browser sends may raise out of here
+            reason = "handler failed"
+        if reason:
+            self.ignored[reason] += 1
+
+    def _handle(self, content):
+        """Do what the message asks; returns why it was ignored, or None."""
         if not isinstance(content, dict):
-            return
-        if content.get("kind") == "resend" and self.scene is not None:
-            self._send_full()
-        elif content.get("kind") == "input" and self.on_input is not None:
-            self.on_input(content.get("index"), content.get("value"))
+            return "not a dict"
+        kind = content.get("kind")
+        if kind == "resend":
+            if self.scene is not None:
+                self._send_full()
+            return None
+        if kind != "input":
+            return "unknown kind"
+        index, value = content.get("index"), content.get("value")
+        if type(index) is not int or not 0 <= index < len(self.inputs):
+            return "bad index"
+        value = finite_number(value)
+        if value is None:
+            return "bad value"
+        if self.on_input is not None:
+            self.on_input(index, value)
+        return None
+
+
+def finite_number(value):
+    """``float(value)`` for a finite int or float (JSON's numbers), else None: a bool, a string,
+    an int too large for a float, NaN and ±inf are not slider values.
+
+    Examples
+    --------
+    >>> finite_number(1.5), finite_number(2), finite_number(True), finite_number("1"), finite_number(10**400)
+    (1.5, 2.0, None, None, None)
+    """
+    if type(value) not in (int, float):
+        return None
+    try:
+        number = float(value)
+    except OverflowError:
+        return None
+    return number if math.isfinite(number) else None
