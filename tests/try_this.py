@@ -72,6 +72,9 @@ REPEATS = {
            4: {"25.27Hz": "Table 1's girder frequency, the starting point",
                "1.469": "the long-span study above: the question asks to predict from it",
                "1.470": "the long-span study above: the question asks to predict from it"}},
+    "10": {1: {"1.262": "§2's process crane's rope factor at 0.2 m/s, another crane: the workshop crane's girder "
+                        "factor at HD1 happens to round alike"},
+           2: {"32.6mm": "the workshop crane's deflection stated in §1, the starting point of the question"}},
 }
 
 
