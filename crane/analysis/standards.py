@@ -17,7 +17,6 @@ file itself). Speeds are in m/s everywhere in the interface; each code's own uni
 No function here prints, plots or changes global state; importing the module
 reads no file.
 """
-import csv
 import math
 import re
 from dataclasses import dataclass
@@ -27,7 +26,7 @@ import numpy as np
 import pandas as pd
 
 from crane.params.errors import CraneInputError, DataFileError
-from crane.params.files import read_text
+from crane.params.files import csv_rows, read_text
 from crane.params.parameters import RANGES
 from crane.params.table1 import DATA_DIR
 
@@ -168,38 +167,10 @@ def load_standards(path=None):
     [('EN 13001-2', 'HC1'), ('EN 13001-2', 'HC2')]
     """
     path, text = read_text(STANDARDS_CSV if path is None else path, what="data file")
-    reader = csv.reader(text.splitlines(), strict=True)
-    try:
-        header = [name.strip() for name in next(reader, [])]
-    except csv.Error as exc:
-        raise DataFileError(f"{path}, line 1: not CSV ({exc}); check the quotes") from None
-    missing = [c for c in REQUIRED_COLUMNS if c not in header]
-    if missing:
-        raise DataFileError(
-            f"{path}, line 1: missing column(s) {', '.join(missing)}; "
-            f"required: {', '.join(REQUIRED_COLUMNS)}"
-        )
-    repeated = sorted({c for c in header if header.count(c) > 1})
-    if repeated:
-        raise DataFileError(f"{path}, line 1: column(s) {', '.join(repeated)} given twice; keep one of each")
-    extra = [c for c in header if c not in REQUIRED_COLUMNS]
-    if extra:
-        raise DataFileError(f"{path}, line 1: unknown column(s) {', '.join(map(repr, extra))}; "
-                            f"the columns are {', '.join(REQUIRED_COLUMNS)}")
+    header, table = csv_rows(path, text, REQUIRED_COLUMNS)
     rows, seen = [], {}
-    while True:
-        try:
-            fields = next(reader)
-        except StopIteration:
-            break
-        except csv.Error as exc:
-            raise DataFileError(f"{path}, line {reader.line_num}: not CSV ({exc}); check the quotes") from None
-        line = reader.line_num
-        if not any(field.strip() for field in fields):
-            continue  # blank line
+    for line, fields in table:
         where = f"{path}, line {line}"
-        if len(fields) != len(header):
-            raise DataFileError(f"{where}: expected {len(header)} fields, got {len(fields)}")
         raw = {name: field.strip() for name, field in zip(header, fields)}
         rows.append(_parse_row(raw, where, line, path))
         key = (rows[-1].code, rows[-1].cls)

@@ -282,3 +282,47 @@ def read_text(path, *, max_bytes=MAX_TABLE_BYTES, what="data file"):
     if not text.strip():
         raise DataFileError(f"{path}: the {what} is empty")
     return path, text
+
+
+def csv_rows(path, text, required, header_hint="check the quotes", row_hint=""):
+    """The header and the rows of a CSV table, checked: (header, iterator of (line, fields)).
+
+    Refuses, with the file and line: a header that is not CSV (``header_hint`` says what to
+    write), a column of ``required`` missing, a column given twice or unknown, a row that is not
+    CSV or has another number of fields than the header (``row_hint`` is added to that message).
+    Blank lines are skipped.
+    """
+    import csv
+
+    reader = csv.reader(text.splitlines(), strict=True)
+    try:
+        header = [name.strip() for name in next(reader, [])]
+    except csv.Error as exc:
+        raise DataFileError(f"{path}, line 1: not CSV ({exc}); {header_hint}") from None
+    missing = [c for c in required if c not in header]
+    if missing:
+        raise DataFileError(f"{path}, line 1: missing column(s) {', '.join(missing)}; required: {', '.join(required)}")
+    repeated = sorted({c for c in header if header.count(c) > 1})
+    if repeated:
+        raise DataFileError(f"{path}, line 1: column(s) {', '.join(repeated)} given twice; keep one of each")
+    extra = [c for c in header if c not in required]
+    if extra:
+        raise DataFileError(f"{path}, line 1: unknown column(s) {', '.join(map(repr, extra))}; "
+                            f"the columns are {', '.join(required)}")
+
+    def rows():
+        while True:
+            try:
+                fields = next(reader)
+            except StopIteration:
+                return
+            except csv.Error as exc:
+                raise DataFileError(f"{path}, line {reader.line_num}: not CSV ({exc}); check the quotes") from None
+            if not any(field.strip() for field in fields):
+                continue  # a blank line
+            if len(fields) != len(header):
+                raise DataFileError(f"{path}, line {reader.line_num}: expected {len(header)} fields, got "
+                                    f"{len(fields)}{row_hint}")
+            yield reader.line_num, fields
+
+    return header, rows()

@@ -3,13 +3,12 @@
 The file holds Table 1 as printed (units as printed). A malformed file raises
 :class:`crane.params.errors.DataFileError` naming the file, the line and the problem.
 """
-import csv
 from importlib import resources
 import math
 from pathlib import Path
 
 from crane.params.errors import DataFileError
-from crane.params.files import read_text
+from crane.params.files import csv_rows, read_text
 from crane.params.units import SI_UNIT, TO_SI
 
 #: Folder of the reference data, shipped inside the package (``crane/data``; the repository's
@@ -64,40 +63,11 @@ def read_table1(path=TABLE1_CSV):
         same case or both for all cases and for one; no rows.
     """
     path, text = read_text(path, what="Table 1 data file")
-    lines = text.splitlines()
-    reader = csv.reader(lines, strict=True)
-    try:
-        header = [name.strip() for name in next(reader, [])]
-    except csv.Error as exc:
-        raise DataFileError(f"{path}, line 1: not CSV ({exc}); write the header {','.join(REQUIRED_COLUMNS)}") from None
-    missing = [c for c in REQUIRED_COLUMNS if c not in header]
-    if missing:
-        raise DataFileError(
-            f"{path}, line 1: missing column(s) {', '.join(missing)}; "
-            f"required: {', '.join(REQUIRED_COLUMNS)}"
-        )
-    repeated = sorted({c for c in header if header.count(c) > 1})
-    if repeated:
-        raise DataFileError(f"{path}, line 1: column(s) {', '.join(repeated)} given twice; keep one of each")
-    extra = [c for c in header if c not in REQUIRED_COLUMNS]
-    if extra:
-        raise DataFileError(f"{path}, line 1: unknown column(s) {', '.join(map(repr, extra))}; "
-                            f"the columns are {', '.join(REQUIRED_COLUMNS)}")
+    header, table = csv_rows(path, text, REQUIRED_COLUMNS, header_hint=f"write the header {','.join(REQUIRED_COLUMNS)}",
+                             row_hint="; a field missing, or a comma too many (quote a meaning with a comma)")
     rows, seen = [], {}
-    while True:
-        try:
-            fields = next(reader)
-        except StopIteration:
-            break
-        except csv.Error as exc:
-            raise DataFileError(f"{path}, line {reader.line_num}: not CSV ({exc}); check the quotes") from None
-        line = reader.line_num
+    for line, fields in table:
         where = f"{path}, line {line}"
-        if not any(field.strip() for field in fields):
-            continue  # a blank line
-        if len(fields) != len(header):
-            raise DataFileError(f"{where}: expected {len(header)} fields ({', '.join(header)}), got "
-                                f"{len(fields)}; a field missing, or a comma too many (quote a meaning with a comma)")
         raw = dict(zip(header, fields))
         long = [c for c in header if len(raw[c]) > MAX_FIELD]
         if long:
