@@ -235,7 +235,7 @@ class LiftoffModel(CraneModel):
     # -- initial state and phases ----------------------------------------------
     def initial_state(self):
         """x(0) (:func:`liftoff_initial_state`)."""
-        return liftoff_initial_state(self.params, self.drive, None if self.girder.name == "lumped" else self.girder)
+        return liftoff_initial_state(self.params, self.drive, self.girder)
 
     def phases(self):
         """The phases of the motion (:func:`liftoff_phases`)."""
