@@ -87,10 +87,37 @@ def invariants(p, case, variant, r):
         if case == "lifting":
             assert s.psi_girder <= 1.0 + 2.0 * p.F_din / p.Q + 1e-9
     if r.method == "exact":
-        e = r.energy_balance()
-        scale = max(e[["kinetic_J", "potential_J", "dissipated_J", "work_J"]].abs().to_numpy().max(), 1e-300)
-        # Simpson's rule errs by about (ω dt)⁴/180 of the energy: 2e-3 at 8 samples a period
-        assert np.abs(e["residual_J"].to_numpy()).max() <= 3e-3 * scale
+        energy_balance_holds(p, case, variant, r)
+
+
+#: Most samples a re-solve for the energy balance may take (keeps a draw under the deadline).
+MOST_SAMPLES = 50_000
+
+
+def energy_balance_holds(p, case, variant, r):
+    """Work = ΔE_k + ΔE_p + dissipated, to the accuracy of Simpson's rule on the samples.
+
+    Simpson errs by about (|λ| dt)⁴/180 of the energy of a mode with eigenvalue λ. The exact
+    solver is exact at any step, but a draw such as m1 = 1 kg with b1 = 12 kN s/m has an
+    overdamped girder pole at b1/m1 = 12 000 1/s, which a 0.5 ms step does not resolve: the
+    quadrature of the check, not the solution, would then be wrong. Such a draw is solved again,
+    exactly, at a step that resolves its fastest eigenvalue (|λ| dt = 0.5), and checked there.
+    """
+    lams = np.concatenate([np.linalg.eigvals(phase.A) for phase in r._phases])
+    fastest = float(np.abs(lams).max())
+    dt = float(r.t[1] - r.t[0])
+    if fastest * dt > 0.5:
+        fine = 0.5 / fastest
+        if r.t[-1] / fine > MOST_SAMPLES:
+            event("energy balance: fastest eigenvalue too fast to resolve within the deadline")
+            return
+        extra = {"liftoff": {"drive": "speed"}} if case == "liftoff" else {}
+        r = solve(p, case, variant=variant, method="exact", dt=fine, t_end=float(r.t[-1]), **extra)
+        event("energy balance: re-solved at a step that resolves the fastest eigenvalue")
+    e = r.energy_balance()
+    scale = max(e[["kinetic_J", "potential_J", "dissipated_J", "work_J"]].abs().to_numpy().max(), 1e-300)
+    # (|λ| dt)⁴/180 = 3.5e-4 at |λ| dt = 0.5; 8 samples a period (ω dt = 0.79) gives 2e-3
+    assert np.abs(e["residual_J"].to_numpy()).max() <= 3e-3 * scale
 
 
 @settings(max_examples=EXAMPLES, deadline=20_000, derandomize=True, database=None,
