@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Set up (first time) and open the workbook in JupyterLab, serving the whole repository, so that
 # notebooks/, data/ and exports/ are all reachable in the file browser.
-#   bash scripts/workbook.sh                                    notebooks/00_overview.ipynb
-#   bash scripts/workbook.sh notebooks/06_lifting_start.ipynb   that notebook
-#   bash scripts/workbook.sh notebooks                          that folder, in the file browser
+# The student works on copies: the course's notebooks/ are copied into my-notebooks/ (ignored by
+# git; scripts/my_notebooks.py: new and updated notebooks copied, a saved copy never overwritten),
+# and a notebook or the folder of notebooks/ opens as its copy there, so that running and saving
+# never changes a tracked file and `git pull` never conflicts.
+#   bash scripts/workbook.sh                                    my-notebooks/00_overview.ipynb
+#   bash scripts/workbook.sh notebooks/06_lifting_start.ipynb   my-notebooks/06_lifting_start.ipynb
+#   bash scripts/workbook.sh notebooks                          my-notebooks/, in the file browser
 #   bash scripts/workbook.sh --no-browser --port=8899           options go to JupyterLab as they are
 # A notebook or folder outside the repository is served from its own folder. With your own
 # --ServerApp.root_dir (or --notebook-dir) nothing is opened for you.
@@ -38,11 +42,17 @@ for a in "$@"; do
 done
 
 bash scripts/setup.sh
+"${CRANE_VENV:-.venv}/bin/python" scripts/my_notebooks.py notebooks my-notebooks
 
 open=()
 if [ -z "$target" ] && [ "$own_root" = 0 ]; then
-  target=$root/notebooks/00_overview.ipynb
+  target=$root/my-notebooks/00_overview.ipynb
 fi
+# the course's notebooks open as the student's copies
+case $target in
+  "$root/notebooks") target=$root/my-notebooks ;;
+  "$root"/notebooks/*.ipynb) target=$root/my-notebooks/${target#"$root/notebooks/"} ;;
+esac
 if [ -n "$target" ]; then
   case $target in
     "$root" | "$root"/*)
