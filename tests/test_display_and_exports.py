@@ -74,7 +74,9 @@ def test_header_values_are_short_and_round_trip():
     assert HEADER_DIGITS == 13
     assert header_line("m2", 300.00000000000006) == "# m2 = 300.0 kg"
     assert header_line("variant", "paper") == "# variant = 'paper'"
-    assert header_line("rule", 0.7) == "# rule = 0.7"  # not a parameter field: no unit
+    assert header_line("x0", 0.001297619047619) == "# x0 = 0.001297619047619 m"  # an explorer's extra
+    with pytest.raises(ValueError, match="rule = 0.7 has no unit"):
+        header_line("rule", 0.7)  # a number without a known unit is never written bare
     assert header_line("zeta", 0.7) == "# zeta = 0.7 -" and header_line("EI", 5e6) == "# EI = 5000000.0 N m^2"  # a beam's
 
 

@@ -233,7 +233,7 @@ def test_speed_explorer_export(table1, tmp_path):
     e.export_bar.folder = str(tmp_path)
     written = e.export_bar.export()
     assert sorted(p.suffix for p in written) == [".csv", ".pdf", ".png", ".svg"]
-    assert "speed0.14mps" in written[0].name
+    assert "speed-0.14mps" in written[0].name
 
 
 def test_map_explorer_switches_maps(table1):
@@ -251,7 +251,24 @@ def test_map_explorer_switches_maps(table1):
     m.choice.value = "braking"
     assert m.compute_ms > 0.0
     case, values, params, frame = m.describe()
-    assert case == "map_braking" and params["x"] == "t_k 0.2..5" and len(frame) == 144
+    assert case == "map_braking" and params["x"] == "t_k 0.2..5 s" and len(frame) == 144
+    assert params["y"] == "speed 0.02..0.5 m/s"
+
+
+def test_map_export_status_names_only_the_map_shown(table1, tmp_path):
+    """After a map switch the status line no longer names the previous map's files."""
+    m = nf.MapExplorer(table1, n=8)
+    m.export_bar.folder = str(tmp_path)
+    written = m.export_bar.export()
+    assert all(p.name.startswith("map_lifting") for p in written)
+    assert "map_lifting" in m.export_bar.status.value
+    m.choice.value = "braking"
+    assert "map_lifting" not in m.export_bar.status.value
+    written = m.export_bar.export()
+    assert all(p.name.startswith("map_braking") for p in written)
+    assert "map_braking" in m.export_bar.status.value and "map_lifting" not in m.export_bar.status.value
+    csv = next(p for p in written if p.suffix == ".csv").read_text(encoding="utf-8")
+    assert "# x = 't_k 0.2..5 s'\n" in csv and "# points = 8 -\n" in csv
 
 
 def _smallest_text_pt(fig):

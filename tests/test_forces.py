@@ -193,9 +193,12 @@ def test_damping_explorer(tmp_path, table1):
     ex.export_bar.folder = str(tmp_path)
     written = ex.export_bar.export()
     assert sorted(p.suffix for p in written) == [".csv", ".pdf", ".png", ".svg"]
-    assert all("zeta0.02" in p.name and "m1150kg" in p.name for p in written)
+    assert all("zeta-0.02" in p.name and "m1-150kg" in p.name for p in written)  # m1 = 150 kg, not 1150
     csv = next(p for p in written if p.suffix == ".csv").read_text()
-    assert "# zeta = 0.02" in csv
+    assert "# zeta = 0.02 -\n" in csv and "# m1 = 150.0 kg\n" in csv
+    for line in [l for l in csv.splitlines() if l.startswith("# ")][1:]:  # after the title
+        name, value = line[2:].split(" = ")
+        assert len(value.split(" ", 1)) == 2, f"a header line without its unit: {line}"
 
 
 def test_girder_identity_explorer(table1):

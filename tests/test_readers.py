@@ -17,7 +17,7 @@ import pytest
 from hypothesis import HealthCheck, assume, event, given, settings, strategies as st
 
 from crane.analysis import standards as std
-from crane.figures.exports import export_figure, header_line, read_header
+from crane.figures.exports import EXPORT_UNITS, export_figure, header_line, read_header
 from crane.params.errors import DataFileError
 from crane.params.parameters import BEAM_FIELDS, FIELDS, RANGES, CraneParameters
 from crane.params.table1 import TABLE1_CSV, load_table1
@@ -33,10 +33,19 @@ def header_file(tmp_path, text, name="h.csv"):
     return path
 
 
+def _line(name, value):
+    """A header line as an export writes it; a number of no known unit as exports before units
+    were required wrote it (``# rule = 0.7``): such files are the user's and must stay readable."""
+    try:
+        return header_line(name, value)
+    except ValueError:
+        return f"# {name} = {value!r}"
+
+
 def export_text(params=None, title="lifting_T1.5s"):
     """The text of an export's CSV as the export bar writes it (header and two samples)."""
     params = P.as_dict() if params is None else params
-    lines = [f"# {title}"] + [header_line(n, v) for n, v in params.items()]
+    lines = [f"# {title}"] + [_line(n, v) for n, v in params.items()]
     return "\n".join(lines) + "\nt_s,q1_m\n0.0,0.0012976\n0.001,0.0012977\n"
 
 
@@ -104,11 +113,17 @@ def in_range(name):
 
 
 parameters = st.fixed_dictionaries({name: in_range(name) for name in FIELDS})
-extras = st.dictionaries(
-    st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True).filter(lambda n: n not in FIELDS and n not in BEAM_FIELDS),
-    st.one_of(st.text(max_size=20), st.integers(-10**6, 10**6), st.booleans(), st.none(),
-              st.floats(allow_nan=False, allow_infinity=False)),
-    max_size=4)
+# extras: any name with a text, True, False or None; a number only under a name with a unit
+# (EXPORT_UNITS: an export never writes a bare number)
+extras = st.tuples(
+    st.dictionaries(
+        st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True).filter(
+            lambda n: n not in FIELDS and n not in BEAM_FIELDS and n not in EXPORT_UNITS),
+        st.one_of(st.text(max_size=20), st.booleans(), st.none()), max_size=3),
+    st.dictionaries(st.sampled_from(sorted(EXPORT_UNITS)),
+                    st.one_of(st.integers(-10**6, 10**6), st.floats(allow_nan=False, allow_infinity=False)),
+                    max_size=3),
+).map(lambda pair: {**pair[0], **pair[1]})
 
 
 @settings(max_examples=150, deadline=None, derandomize=True, database=None,
@@ -129,6 +144,7 @@ def test_an_export_reads_back_what_was_written(tmp_path, values, extra):
         assert unit == FIELDS[name][1] and abs(back - value) <= 5e-13 * abs(value)
     for name, value in extra.items():
         back, unit = head[name]
+        assert unit == EXPORT_UNITS.get(name, ""), name
         if isinstance(value, float):
             assert abs(back - value) <= 5e-13 * abs(value)
         else:

@@ -164,7 +164,7 @@ def test_stiffness_export_writes_figures_and_table(tmp_path, monkeypatch):
     ex.set(L=7.5)
     written = ex.export_bar.export()
     assert sorted(f.suffix for f in written) == [".csv", ".pdf", ".png", ".svg"]
-    assert all("L7.5m" in f.name for f in written)
+    assert all("L-7.5m" in f.name for f in written)
     csv = next(f for f in written if f.suffix == ".csv").read_text()
     assert "# E_Pa = 210000000000.0" in csv and "rope_length_m,rigid_Hz,rope_Hz,girder_Hz" in csv
     from PIL import Image

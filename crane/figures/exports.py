@@ -36,17 +36,24 @@ def unique_path(folder, stem, suffix):
 
 
 def parameter_stem(case, **values):
-    """File stem carrying the case and the parameter values, e.g.
-    ``lifting_T1.5s_l1.5m_m2-250kg``.
+    """File stem carrying the case and the parameter values, each as ``name-valueunit``, e.g.
+    ``lifting_T-1.5s_rope_length-1.5m`` or ``decay_zeta-0.05_m1-75kg``.
+
+    The ``-`` between a name and its value keeps a name that ends in a digit apart from the
+    value (``m1-75kg`` is m1 = 75 kg; without it ``m175kg`` reads as 175 kg). A negative value
+    shows as ``name--1.5m``. Names written before (``m175kg``) stay as they are: no file is
+    renamed, and the readers read a file's header, not its name.
 
     Examples
     --------
     >>> parameter_stem("lifting", T=(1.5, "s"), rope_length=(1.5, "m"))
-    'lifting_T1.5s_rope_length1.5m'
+    'lifting_T-1.5s_rope_length-1.5m'
+    >>> parameter_stem("decay", zeta=(0.05, ""), m1=(75, "kg"))
+    'decay_zeta-0.05_m1-75kg'
     """
     parts = [case]
     for name, (value, unit) in values.items():
-        parts.append(f"{name}{value:g}{unit}")
+        parts.append(f"{name}-{value:g}{unit}")
     stem = "_".join(parts)
     return re.sub(r"[^A-Za-z0-9_.+-]", "-", stem.replace("/", "p"))
 
@@ -79,12 +86,46 @@ def header_value(value):
     return repr(float(f"{float(value):.{HEADER_DIGITS}g}"))
 
 
+#: SI units of the quantities the explorers export besides the parameter set (``FIELDS``) and a
+#: beam's (``BEAM_FIELDS``): every number in a CSV header carries its unit ("-": dimensionless).
+EXPORT_UNITS = {
+    "x0": "m",                 # initial deflection of the free decay (notebook 03)
+    "delta_measured": "-",     # logarithmic decrement measured on the decay
+    "b1_eq4": "N s/m",         # b1 from delta by eq. (4)
+    "b1_exact": "N s/m",       # b1 from delta, exact for a damped oscillator
+    "J_d": "kg",               # drive inertia reduced to the rope, eq. (8)
+    "J_k": "kg",               # brake inertia reduced to the rope, eq. (9)
+    "E_Pa": "Pa",              # Young's modulus of the girder
+    "I_m4": "m^4",             # second moment of area of the girder
+    "L_m": "m",                # span
+    "d_m": "m",                # rope diameter
+    "E_u_kappa_Pa": "Pa",      # the rope's modulus times fill factor
+    "v_h": "m/s",              # hoisting speed of the drive class
+    "points": "-",             # grid points per axis of a sweep map
+}
+
+
 def header_line(name, value):
-    """``# name = value unit``: the unit of a parameter field from
-    :data:`crane.params.parameters.FIELDS` or of a beam's from ``BEAM_FIELDS`` (none for other names)."""
+    """``# name = value unit``: the SI unit of a parameter field from
+    :data:`crane.params.parameters.FIELDS`, of a beam's from ``BEAM_FIELDS``, or of
+    :data:`EXPORT_UNITS`; a text, True, False or None has none.
+
+    Raises
+    ------
+    ValueError
+        A number whose name has no unit in these tables (an export must not write a bare number).
+    """
+    import numbers
+
+    value_text = header_value(value)
+    if isinstance(value, bool) or value is None or not isinstance(value, numbers.Real):
+        return f"# {name} = {value_text}"
     known = FIELDS.get(name) or BEAM_FIELDS.get(name)
-    unit = known[1] if known and not isinstance(value, str) else ""
-    return f"# {name} = {header_value(value)}" + (f" {unit}" if unit else "")
+    unit = known[1] if known else EXPORT_UNITS.get(name)
+    if not unit:
+        raise ValueError(f"export header: {name} = {value_text} has no unit; add it to "
+                         "crane.figures.exports.EXPORT_UNITS")
+    return f"# {name} = {value_text} {unit}"
 
 
 #: Most ``#`` lines a header may have, and the longest line [characters]: an export has one per
@@ -97,9 +138,10 @@ _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 def read_header(path):
     """The ``# name = value [unit]`` lines of an exported CSV as {name: (value, unit)}.
 
-    A number with a unit comes back as float, one without as it was written (int, float), a
-    quoted string as the string, ``True``/``False``/``None`` as themselves; ``unit`` is "" where
-    none was written. The first line may be the title (``# text``, no ``=``): it is skipped.
+    A number with a unit comes back as float (an integer written without a point,
+    ``# points = 8 -``, as int), one without as it was written (int, float), a quoted string
+    as the string, ``True``/``False``/``None`` as themselves; ``unit`` is "" where none was
+    written. The first line may be the title (``# text``, no ``=``): it is skipped.
 
     Only what can be trusted is read; anything else raises
     :class:`crane.params.errors.DataFileError` naming the file, the line and what to change:
@@ -209,7 +251,7 @@ def _header_value(name, text, where):
     number, _, unit = text.partition(" ")
     unit = unit.strip()
     try:
-        value = float(number)
+        value = int(number) if re.fullmatch(r"[-+]?\d{1,18}", number) else float(number)
     except ValueError:
         raise DataFileError(f"{where}: {name} must be a number (with a unit), a quoted text, True, False or "
                             f"None, got {_short(text)}") from None

@@ -360,6 +360,16 @@ class SpeedExplorer(LectureFigure):
         return self.case, self.slider_values(), params, frame
 
 
+#: SI units of the maps' axes (:data:`crane.analysis.factor.MAPS`), for the export's header.
+MAP_AXIS_UNITS = {"T": "s", "t_k": "s", "load": "kg", "speed": "m/s", "rope_length": "m"}
+
+
+def _axis_text(axis):
+    """A map axis as the export's header writes it, with its unit: ``'T 0.5..5 s'``."""
+    name, low, high = axis
+    return f"{name} {low:g}..{high:g} {MAP_AXIS_UNITS[name]}"
+
+
 def _fmt(value):
     return "outside the model" if not np.isfinite(value) else f"{value:.3f}"
 
@@ -520,7 +530,7 @@ class MapExplorer(LectureFigure):
         spec = self.spec
         params = {**self.base.as_dict(), "map": self.choice.value, "sweep_case": spec.case,
                   "variant": spec.variant, "quantity": spec.quantity,
-                  "x": f"{spec.x[0]} {spec.x[1]:g}..{spec.x[2]:g}", "y": f"{spec.y[0]} {spec.y[1]:g}..{spec.y[2]:g}",
+                  "x": _axis_text(spec.x), "y": _axis_text(spec.y),
                   "points": self.n}
         if spec.case == "liftoff":
             params["drive"] = spec.drive

@@ -72,7 +72,8 @@ class ExportBar:
     notebook run from ``notebooks/``; ignored by git); names carry the case
     and the parameter values; an existing file is never overwritten (a ``-2``
     suffix is added). After an export the status line names the absolute
-    folder really written to and the files; the button keeps its label and
+    folder really written to and the files, until the figure changes (a slider,
+    a control, another map: :meth:`forget`); the button keeps its label and
     icon. An error of a click (a folder that cannot be made, say) is shown in
     the status line instead of being lost in the kernel's log.
 
@@ -118,6 +119,11 @@ class ExportBar:
         folder = Path(written[0]).resolve().parent
         names = ", ".join(html.escape(Path(p).name) for p in written)
         return f"written to <code>{html.escape(str(folder) + os.sep)}</code>: {names}"
+
+    def forget(self):
+        """The figure changed: the status line no longer names files of another picture."""
+        if self.status.value:
+            self.status.value = ""
 
     def _on_click(self, _button):
         try:
@@ -209,6 +215,7 @@ class LiveFigure:
     def _on_change(self, change=None):
         """A slider or control changed: update now, or, for a value from the browser, right after
         this message (see :meth:`_refresh_soon`)."""
+        self.export_bar.forget()  # the files it names show the picture before this change
         loop = _running_loop()
         if loop is not None and change is not None and _from_browser(change):
             self._refresh_soon(loop)

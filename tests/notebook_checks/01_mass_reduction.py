@@ -55,7 +55,7 @@ assert abs(explorer.values["m1"] - 0.5 * explorer.sliders["m_nk"].value) < 1e-9
 _written = explorer.export_bar.export()
 assert sorted(f.suffix for f in _written) == [".csv", ".pdf", ".png", ".svg"], _written
 assert all(_Path(f).parent == _Path(_os.environ["CRANE_EXPORT_DIR"]) for f in _written)
-assert all("m_kol0kg" in f.name and "factor0.5" in f.name for f in _written)
+assert all("m_kol-0kg" in f.name and "factor-0.5" in f.name for f in _written)
 _png = next(f for f in _written if f.suffix == ".png")
 _meta = _json.loads(_Image.open(_png).text["Description"])
 assert abs(_meta["m1"] - explorer.values["m1"]) < 1e-9 and _meta["b1"] == _base.b1

@@ -49,7 +49,7 @@ assert abs(explorer.measurement.delta - 2 * _np.pi * 0.7 / _np.sqrt(1 - 0.49)) <
 _files = explorer.export_bar.export()
 assert sorted(f.suffix for f in _files) == [".csv", ".pdf", ".png", ".svg"]
 assert all(str(f).startswith(_os.environ["CRANE_EXPORT_DIR"]) for f in _files)
-assert all("zeta0.7" in f.name and "m1120kg" in f.name for f in _files)
+assert all("zeta-0.7" in f.name and "m1-120kg" in f.name for f in _files)  # m1 = 120 kg, not 1120
 _meta = _json.loads(_Image.open(next(f for f in _files if f.suffix == ".png")).text["Description"])
 assert abs(_meta["zeta"] - 0.7) < 1e-12 and abs(_meta["m1"] - 120.0) < 1e-12
 assert b"delta_measured" in next(f for f in _files if f.suffix == ".pdf").read_bytes()

@@ -45,7 +45,7 @@ assert len(explorer.update_times_ms) == 3
 # export with the parameters in every file
 _files = explorer.export_bar.export()
 assert sorted(f.suffix for f in _files) == [".csv", ".pdf", ".png", ".svg"]
-assert all("T0.8s" in f.name and "t_k2.5s" in f.name and "speed0.25mps" in f.name for f in _files), _files
+assert all("T-0.8s" in f.name and "t_k-2.5s" in f.name and "speed-0.25mps" in f.name for f in _files), _files
 _meta = _json.loads(_Image.open(next(f for f in _files if f.suffix == ".png")).text["Description"])
 assert abs(_meta["F_din"] - _q.F_din) < 1e-9 and abs(_meta["F_k"] - _q.F_k) < 1e-9
 assert b"F_din" in next(f for f in _files if f.suffix == ".pdf").read_bytes()

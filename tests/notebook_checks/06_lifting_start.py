@@ -96,7 +96,7 @@ assert suffixes == [".csv", ".pdf", ".png", ".svg"], suffixes
 folder = Path(os.environ["CRANE_EXPORT_DIR"])
 assert all(p.parent == folder and p.exists() and p.stat().st_size > 0 for p in written)
 png = next(p for p in written if p.suffix == ".png")
-assert "rope_length2m" in png.name and "rope-loaded" in png.name, png.name
+assert "rope_length-2m" in png.name and "rope-loaded" in png.name, png.name
 with Image.open(png) as image:
     meta = json.loads(image.info["Description"])
 assert meta["variant"] == "rope-loaded" and abs(meta["c_ue"] - P0.c_ue * 1.5 / 2.0) < 1e-6

@@ -109,7 +109,7 @@ written = explorer.export_bar.export()
 assert sorted(p.suffix for p in written) == [".csv", ".pdf", ".png", ".svg"]
 assert all(p.parent == Path(os.environ["CRANE_EXPORT_DIR"]) for p in written)
 png = next(p for p in written if p.suffix == ".png")
-assert png.name.startswith("braking_t_k2s"), png.name
+assert png.name.startswith("braking_t_k-2s"), png.name
 with Image.open(png) as image:
     meta = json.loads(image.info["Description"])
 assert meta["t_k"] == 2.0 and abs(meta["F_k"] - P0.varied(t_k=2.0).F_k) < 1e-9 and meta["variant"] == "paper"

@@ -145,7 +145,7 @@ written = speeds.export_bar.export()
 assert sorted(p.suffix for p in written) == [".csv", ".pdf", ".png", ".svg"], written
 assert all(p.parent == folder and p.stat().st_size > 0 for p in written)
 png = next(p for p in written if p.suffix == ".png")
-assert "speed0.3m" in png.name, png.name
+assert "speed-0.3m" in png.name, png.name
 with Image.open(png) as image:
     meta = json.loads(image.info["Description"])
 assert abs(meta["v_diz"] - 0.3) < 1e-12 and meta["drive_class"] == "HD1"
@@ -164,7 +164,7 @@ with Image.open(png) as image:
     meta = json.loads(image.info["Description"])
 assert meta["map"] == "liftoff_rope" and meta["drive"] == "speed" and meta["quantity"] == "psi_rope"
 csv = next(p for p in written if p.suffix == ".csv").read_text(encoding="utf-8")
-assert "# x = 'speed 0.02..0.4'" in csv and "psi_rope" in csv and "rope_length" in csv
+assert "# x = 'speed 0.02..0.4 m/s'" in csv and "psi_rope" in csv and "rope_length" in csv
 
 written = bars.export_bar.export()
 csv = next(p for p in written if p.suffix == ".csv").read_text(encoding="utf-8")
