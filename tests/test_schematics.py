@@ -160,8 +160,10 @@ def test_funcanimation_and_player(lifting):
     assert len(list(movie.new_frame_seq())) == anim.n_frames
     anim.fig.canvas.draw()                      # starts it (no "deleted without rendering" warning)
     widget = animation_player(anim)
-    anim.slider.value = 7
-    assert anim.current == 7
+    anim.slider.value = 7 * 0.02  # seconds
+    assert anim.current == 7 and anim.play.value == 7
     assert anim.time_text.get_text() == f"$t$ = {lifting.t[anim.indices[7]]:.3f} s"
     assert anim.play.max == anim.n_frames - 1
+    anim.play.value = 3             # Play moves the slider to its frame's time
+    assert anim.slider.value == pytest.approx(lifting.t[anim.indices[3]]) and anim.current == 3
     assert widget.children

@@ -472,14 +472,41 @@ function forwardInputs(model) {
   FORWARDING.add(key);
   const stops = [];
   let alive = true;
+  const sliders = [];
   ids.forEach((id, index) => {
     model.widget_manager.get_model(id).then(slider => {
       if (!alive || !slider) return;
+      sliders[index] = slider;
       const send = (_m, value) => model.send({kind: 'input', index, value});
       slider.on('change:value', send);
       stops.push(() => slider.off('change:value', send));
     }).catch(() => {});
   });
+  // A number typed into a slider's box outside its range: ipywidgets clips it to the end of the
+  // range without a word; the kernel is told, so that the explorer can say so. Read before
+  // ipywidgets handles the key (capture phase), from the box as typed.
+  const onTyped = async event => {
+    if (event.type === 'keydown' && event.key !== 'Enter') return;
+    const box = event.target;
+    if (!box || !box.classList || !box.classList.contains('widget-readout')) return;
+    const value = parseFloat(box.textContent);
+    if (!Number.isFinite(value)) return;
+    for (let index = 0; index < sliders.length; index++) {
+      const slider = sliders[index];
+      if (!slider || !slider.views) continue;
+      const views = await Promise.all(Object.values(slider.views));
+      if (!views.some(v => v && v.el && v.el.contains(box))) continue;
+      const log = slider.get('_model_name') === 'FloatLogSliderModel';  // its min and max are exponents
+      const low = log ? Math.pow(slider.get('base'), slider.get('min')) : slider.get('min');
+      const high = log ? Math.pow(slider.get('base'), slider.get('max')) : slider.get('max');
+      if (value > high || value < low) model.send({kind: 'typed', index, value});
+      return;
+    }
+  };
+  document.addEventListener('keydown', onTyped, true);
+  document.addEventListener('focusout', onTyped, true);
+  stops.push(() => { document.removeEventListener('keydown', onTyped, true);
+                     document.removeEventListener('focusout', onTyped, true); });
   return () => { alive = false; stops.forEach(stop => stop()); FORWARDING.delete(key); };
 }
 

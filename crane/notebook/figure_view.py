@@ -22,6 +22,8 @@ buffers, an item's ``"xy"`` or ``"rgba"`` then holds ``{"$buffer": k}``):
 writes them into ``data-values``).
 
 Browser to kernel: ``{"kind": "resend"}`` when a view starts or missed a frame;
+``{"kind": "typed", "index", "value"}``: a number typed into a slider's box outside the slider's
+range (which the browser clips to the range's end), so that the explorer can say so;
 the kernel answers with a full scene. ``{"kind": "input", "index", "value"}``: a slider
 of ``inputs`` moved (sent at once, as the hand moves it).
 
@@ -95,6 +97,7 @@ class FigureView(anywidget.AnyWidget):
         self.scene, self.frame, self.kernel_ms, self.patched = None, 0, 0.0, 0
         self.values = []  # the inputs' values of the last scene sent
         self.on_input = None  # called with (index, value) of a slider value the view sent, both checked
+        self.on_typed = None  # called with (index, value) of a value typed into a slider's box outside its range
         self.ignored = Counter()
         self._cache = {}  # the artists' and axes' parts of the last scene (figure_scene)
         self.on_msg(self._on_view_msg)
@@ -153,7 +156,7 @@ class FigureView(anywidget.AnyWidget):
             if self.scene is not None:
                 self._send_full()
             return None
-        if kind != "input":
+        if kind not in ("input", "typed"):
             return "unknown kind"
         index, value = content.get("index"), content.get("value")
         if type(index) is not int or not 0 <= index < len(self.inputs):
@@ -161,8 +164,9 @@ class FigureView(anywidget.AnyWidget):
         value = finite_number(value)
         if value is None:
             return "bad value"
-        if self.on_input is not None:
-            self.on_input(index, value)
+        handler = self.on_input if kind == "input" else self.on_typed
+        if handler is not None:
+            handler(index, value)
         return None
 
 

@@ -49,7 +49,9 @@ class _SpecSliders(LiveFigure):
 
 #: Sliders of :class:`DampingExplorer` (screen units).
 DAMPING_SLIDERS = {
-    "zeta": SliderSpec("girder damping ratio ζ", "-", 0.005, 0.70, 0.005, fmt=".3f"),
+    # step 0.001: the browser shows Table 1's ζ = 0.50395 as 0.504 (the grid point nearest it is
+    # the exact start value, LiveFigure._start_value), not as 0.505 with b1 = 12.02 kN s/m
+    "zeta": SliderSpec("girder damping ratio ζ", "-", 0.005, 0.70, 0.001, fmt=".3f"),
     "m1": SliderSpec("girder mass m1", "kg", 25.0, 300.0, 5.0, fmt=".0f"),
 }
 

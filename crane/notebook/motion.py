@@ -483,6 +483,26 @@ class BrakingExplorer(MotionExplorer):
         return rows
 
 
+#: Steps of the RK4 step slider: 10^(k · RK4_LOG_STEP) ms, so that each move changes h by the
+#: same factor (4.7 %), as the error plot's logarithmic axis shows it; 0.1, 1 and 10 ms are on it.
+RK4_LOG_STEP = 0.02
+
+
+def rk4_step_slider(h_ms):
+    """The RK4 step slider h [ms]: logarithmic over the range of ``SLIDERS["dt"]`` (0.1-20 ms)."""
+    import ipywidgets as W
+
+    spec = SLIDERS["dt"]
+    low, high = math.log10(spec.min), math.log10(spec.max)
+    value = float(np.clip(h_ms, spec.min, spec.max))
+    slider = W.FloatLogSlider(value=value, base=10, min=low, max=high, step=RK4_LOG_STEP,
+                              description=f"{spec.label} [{spec.unit}]", readout_format=".3g",
+                              continuous_update=True, style={"description_width": "14em"},
+                              layout=W.Layout(width="32em"))
+    slider.unit = spec.unit  # for export file names; not a trait, never synced
+    return slider
+
+
 class RK4Explorer(LiveFigure):
     """RK4 with step h beside the exact solution: convergence and stability.
 
@@ -524,7 +544,7 @@ class RK4Explorer(LiveFigure):
         self.exact_fine = solve(self.base, case, variant=variant, t_end=window, dt=2e-4)
         fig = live_figure(figsize=figsize)
         self._build(fig)
-        super().__init__({"dt": make_slider("dt", h_ms)}, fig)
+        super().__init__({"dt": rk4_step_slider(h_ms)}, fig)
         self.update()
 
     @property

@@ -6,6 +6,7 @@ draws the figure (:mod:`crane.notebook.figure_view`). Slider ranges keep every v
 physics never imports this module.
 """
 import contextlib
+import math
 from dataclasses import dataclass
 import os
 from pathlib import Path
@@ -156,6 +157,10 @@ class LiveFigure:
     ----------
     sliders : dict of FloatSlider
     readout : ipywidgets.HTML
+    reset_button : ipywidgets.Button
+        Back to the start values (:meth:`reset`); there when the explorer has sliders or controls.
+    notice : ipywidgets.HTML
+        Below the sliders: the answer to a value typed outside a slider's range.
     fig : matplotlib Figure
         What the export bar saves.
     view : FigureView
@@ -175,15 +180,28 @@ class LiveFigure:
         self._pending = False
         self.view = FigureView(fig, send=False)
         # the sliders' values come straight from the view as they move (see _on_input)
-        self._inputs = [s for s in sliders.values() if isinstance(s, (W.FloatSlider, W.IntSlider))]
+        self._inputs = [s for s in sliders.values() if isinstance(s, (W.FloatSlider, W.IntSlider, W.FloatLogSlider))]
         self.view.inputs = [s.model_id for s in self._inputs]
         self.view.on_input = self._on_input
         for slider in sliders.values():
             slider.observe(self._on_change, names="value")
         for control in controls:  # toggles, dropdowns: re-solve on change too
             control.observe(self._on_change, names="value")
+        # the values it starts with (exact, also where a start is not on its slider's step grid):
+        # the reset button and :meth:`_start_value` go back to them
+        self._controls = list(controls)
+        self._start = {id(w): w.value for w in (*sliders.values(), *controls)}
+        self._resetting = False
+        self.notice = W.HTML(layout=W.Layout(min_height="0"))  # a typed value outside a range, answered
+        self.view.on_typed = self._on_typed
+        rows = [*sliders.values(), *controls]
+        if rows:
+            self.reset_button = W.Button(description="Reset", icon="undo", tooltip="back to the values "
+                                         "this explorer started with", layout=W.Layout(width="7em"))
+            self.reset_button.on_click(lambda _button: self.reset())
+            rows[0] = W.HBox([rows[0], self.reset_button])
         # the sliders right above the figure they drive; the readout below it
-        self._widget = W.VBox([W.VBox([*sliders.values(), *controls]), self.view, self.readout,
+        self._widget = W.VBox([W.VBox([*rows, self.notice]), self.view, self.readout,
                                self.export_bar.widget])
 
     @property
@@ -215,7 +233,18 @@ class LiveFigure:
     def _on_change(self, change=None):
         """A slider or control changed: update now, or, for a value from the browser, right after
         this message (see :meth:`_refresh_soon`)."""
+        if self._resetting:
+            return  # reset(): one update after all values are back
         self.export_bar.forget()  # the files it names show the picture before this change
+        if change is not None and self.notice.value and (change["owner"], change["new"]) != self._noticed:
+            self.notice.value = ""  # answered a typed value; this change is another one
+        if change is not None and _from_browser(change):
+            owner = change["owner"]
+            start = self._start_value(owner, change["new"])
+            if start != change["new"]:
+                with owner._lock_property(value=start):
+                    owner.value = start  # observed again, with the exact start value
+                return
         loop = _running_loop()
         if loop is not None and change is not None and _from_browser(change):
             self._refresh_soon(loop)
@@ -237,9 +266,11 @@ class LiveFigure:
         IntSlider) as ipywidgets would, so no value from the browser leaves the slider's range.
         """
         slider = self._inputs[index]
-        value = min(max(value, slider.min), slider.max)
+        low, high = slider_range(slider)
+        value = min(max(value, low), high)
         if isinstance(slider, W.IntSlider):
             value = int(round(value))
+        value = self._start_value(slider, value)
         with slider._lock_property(value=value):
             slider.value = value
 
@@ -279,11 +310,71 @@ class LiveFigure:
         """Send the figure as it is now to the browser (:meth:`FigureView.show`)."""
         self.view.show(since=since, values=[s.value for s in self._inputs])
 
+    def _start_value(self, slider, value):
+        """The slider's exact start value when ``value`` from the browser is within half a step
+        of it, else ``value``.
+
+        The browser puts a slider on its step grid (min + k step), also its start: 03's ζ
+        slider, step 0.001, shows Table 1's ζ = 0.503953 as 0.504 and sends 0.504 back, which
+        would make b1 12.001 kN s/m and δ 3.6665 instead of 12.000 and 3.6660. So the grid
+        point nearest to the start value is the start value, exactly (also when the hand comes
+        back to it, and after :meth:`reset`)."""
+        start = self._start.get(id(slider))
+        step = getattr(slider, "step", None)
+        if isinstance(start, bool) or not isinstance(start, float) or not step or not isinstance(value, (int, float)):
+            return value
+        if isinstance(slider, W.FloatLogSlider):  # the step is one of the exponent
+            if value <= 0 or start <= 0:
+                return value
+            return start if abs(math.log(value / start, slider.base)) <= 0.5 * step * (1 + 1e-9) else value
+        return start if abs(value - start) <= 0.5 * step * (1 + 1e-9) else value
+
+    def reset(self):
+        """Every slider and control back to the value this explorer started with; one update."""
+        self._resetting = True
+        try:
+            for widget in (*self.sliders.values(), *self._controls):
+                widget.value = self._start[id(widget)]
+        finally:
+            self._resetting = False
+        self.notice.value = ""
+        self.export_bar.forget()
+        self._refresh()
+        return self
+
+    def _on_typed(self, index, value):
+        """A value typed into a slider's box outside its range (sent by the figure's view): the
+        browser puts the slider at the end of its range; say so beside the sliders, with the range."""
+        import html
+
+        slider = self._inputs[index]
+        name = next((n for n, s in self.sliders.items() if s is slider), "")
+        spec = SLIDERS.get(name)
+        unit = getattr(slider, "unit", spec.unit if spec else "")
+        unit = "" if unit == "-" else f" {unit}"
+        label = slider.description.split(" [")[0] or name
+        low, high = slider_range(slider)
+        end = high if value > high else low
+        fmt = slider.readout_format or ".2f"
+        self._noticed = (slider, end)
+        self.notice.value = (
+            f"<span style='color:#b00;font-weight:bold'>{html.escape(label)}: "
+            f"{html.escape(f'{value:g}')}{html.escape(unit)} is outside this slider's range "
+            f"{low:{fmt}} to {high:{fmt}}{html.escape(unit)}; it is set to "
+            f"{end:{fmt}}{html.escape(unit)}, the end of the range.</span>")
+
     def set(self, **values):
         """Set slider values (screen units) as a student would; returns self."""
         for name, value in values.items():
             self.sliders[name].value = value
         return self
+
+
+def slider_range(slider):
+    """(lowest, highest) value of a slider; a FloatLogSlider's ``min``/``max`` are exponents."""
+    if isinstance(slider, W.FloatLogSlider):
+        return slider.base ** slider.min, slider.base ** slider.max
+    return slider.min, slider.max
 
 
 def _running_loop():
