@@ -364,3 +364,24 @@ def test_braking_explorer_height_is_validated():
         nm.BrakingExplorer(T=1.0)
     with explorer(nm.BrakingExplorer, H=2.0) as ex:
         assert ex.result.params.H == 2.0 and "0.086 m" in ex.readout.value
+
+
+def test_drum_speed_panel_plots_q3_dot_whose_early_ripple_is_the_girders(table1):
+    """The lifting explorer's drum-speed panel plots q̇3 (its label), and what 06's text says of it
+    holds: in the paper's kinematics m3's velocity v3 = q̇3 − q̇1 rises without a ripple over the
+    first 0.2 s, while q̇3 has one (it carries q̇1), and q̇3 is zero where the braking drum stops."""
+    from crane.figures.plotting import LABELS
+    from crane.notebook.motion import BrakingExplorer, LiftingExplorer
+
+    ex = LiftingExplorer(table1)
+    r = ex.result
+    assert np.allclose(ex.q3dot_line.get_ydata(), r.x[5])
+    assert ex.ax_drum.get_ylabel() == LABELS["q3_dot"] and r"\dot q_3" in LABELS["q3_dot"]
+    early = r.t < 0.2
+    v3 = (r.x[5] - r.x[3])[early]
+    assert np.all(np.diff(v3) > 0)                       # m3 speeds up smoothly
+    assert np.any(np.diff(r.x[5][early]) < 0)            # q̇3 does not: the girder's swing
+    assert np.max(np.abs(r.x[5][early] - v3 - r.x[3][early])) < 1e-15
+    braking = BrakingExplorer(table1).result
+    stop = braking.summary.drum_stop_s
+    assert stop is not None and np.max(np.abs(braking.x[5][braking.t > stop])) < 1e-12  # held: q̇3 = 0
