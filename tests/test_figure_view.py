@@ -50,6 +50,7 @@ def test_every_explorer_translates_completely(cls):
     explorer.widget  # what a notebook displays: it sends the figure as built
     scene = explorer.view.scene
     assert scene["skipped"] == [], f"{cls.__name__}: not drawn in the browser: {scene['skipped']}"
+    assert scene["pictures"] == [], f"{cls.__name__}: drawn as still pictures, not live: {scene['pictures']}"
     kinds = {item["k"] for item in scene["items"]}
     assert {"path", "text"} <= kinds or {"quads", "text"} <= kinds, kinds
     assert scene["width"] == explorer.fig.bbox.width and scene["height"] == explorer.fig.bbox.height
@@ -150,10 +151,58 @@ def test_a_changed_legend_and_a_new_title_reach_the_scene():
     assert any(i["k"] == "text" and i["lines"] == [[["ψ = 1.473", 0]]] for i in two["items"])
 
 
-def test_an_artist_it_cannot_draw_is_listed_not_dropped():
+def agg_pixels(fig):
+    """The figure as Matplotlib's Agg draws it: (height, width, 4) uint8."""
+    fig.canvas.draw()
+    return np.asarray(fig.canvas.buffer_rgba()).copy()
+
+
+def test_an_artist_it_cannot_translate_is_drawn_as_a_picture_and_named():
+    """An image (no translation for its kind) is not dropped: it comes as Matplotlib's pixels, in
+    its place, and is named once; the rest of the figure stays live."""
     fig, ax = live_figure(1, 1, figsize=(4, 3))
-    ax.imshow(np.eye(3))
-    assert figure_scene(fig)["skipped"] == ["AxesImage"]
+    ax.imshow(np.eye(3), cmap="gray_r", interpolation="nearest")
+    ax.plot([0, 2], [0, 2], color="red")
+    whole = agg_pixels(fig)  # first, as a notebook shows it: the draw also sets imshow's equal aspect
+    scene = figure_scene(fig)
+    assert scene["skipped"] == [] and scene["pictures"] == ["AxesImage (no translation for its kind)"]
+    (image,) = [i for i in scene["items"] if i["k"] == "image"]
+    pixels = np.frombuffer(image["rgba"], dtype=np.uint8).reshape(image["h"], image["w"], 4)
+    # where the axes are, as Agg draws the whole figure: the picture sits on the same pixels
+    x0, y1 = ax.transData.transform((-0.5, -0.5))
+    x1, y0 = ax.transData.transform((2.5, 2.5))
+    height = fig.bbox.height
+    assert image["x"] == pytest.approx(x0, abs=1.5) and image["y"] == pytest.approx(height - y1, abs=1.5)
+    assert image["w"] == pytest.approx(x1 - x0, abs=2) and image["h"] == pytest.approx(y1 - y0, abs=2)
+    x, y = int(image["x"]), int(image["y"])
+    corner = whole[y + 2, x + 2, :3]  # the top-left cell: eye(3)[0, 0] = 1, black in gray_r
+    assert np.all(pixels[2, 2, :3] == corner) and np.all(corner < 10)
+    assert any(i["k"] == "path" and i.get("stroke", "").startswith("rgba(255,0,0") for i in scene["items"])
+    order = [i["k"] for i in scene["items"]]
+    assert order.index("image") < max(k for k, i in enumerate(scene["items"]) if i["k"] == "path")
+
+
+def test_a_changed_private_name_turns_its_artist_into_a_picture(monkeypatch):
+    """Should a Matplotlib release change what the legend's translation reads, the legend comes
+    as a picture, named with the reason, and the curves stay live."""
+    from crane.figures import mpl_private
+    from crane.notebook.figure_view import scene_notice
+
+    def changed(legend):
+        raise mpl_private.Changed("Legend._ncols is gone")
+
+    monkeypatch.setattr(mpl_private, "legend_columns", changed)
+    fig, ax = live_figure(1, 1, figsize=(4, 3))
+    ax.plot([0, 1], [0, 1], label="q1")
+    ax.legend(loc="upper left")
+    scene = figure_scene(fig)
+    kinds = [i["k"] for i in scene["items"]]
+    assert "legend" not in kinds and kinds.count("image") == 1 and "path" in kinds
+    assert scene["pictures"] == ["Legend (Legend._ncols is gone)"]
+    assert scene_notice(scene) == "Drawn by Matplotlib as a still picture, not live: Legend (Legend._ncols is gone)."
+    (image,) = [i for i in scene["items"] if i["k"] == "image"]
+    box = ax.get_legend().get_window_extent(fig.canvas.get_renderer())
+    assert image["x"] == pytest.approx(box.x0, abs=2) and image["w"] == pytest.approx(box.width, abs=5)
 
 
 @pytest.mark.parametrize("source, runs", [

@@ -12,8 +12,13 @@ measured and nothing is rasterised here; the browser measures and draws
 (``crane/notebook/figure_view.js``), in a few milliseconds.
 
 What the browser cannot see it cannot show: an artist of a kind this module
-does not translate is listed in the scene's ``"skipped"`` (tested empty for
-every explorer), never dropped in silence.
+does not translate, or one whose translation needs a private name of Matplotlib
+that a release has changed (:mod:`crane.figures.mpl_private`), is drawn by
+Matplotlib alone into a transparent picture of the figure's size, cropped to
+what it painted, and sent as an ``image`` item in its place in the drawing
+order; the scene's ``"pictures"`` names it (the live view shows the names under
+the figure). Only what cannot even be drawn so is listed in ``"skipped"``
+(tested empty for every explorer), never dropped in silence.
 
 Coordinates: pixels of the figure at its dpi, origin top left (canvas
 convention; matplotlib's display coordinates have it bottom left). Sizes in
@@ -31,6 +36,9 @@ from matplotlib.patches import FancyArrowPatch, Patch
 from matplotlib.path import Path
 from matplotlib.spines import Spine
 from matplotlib.text import Annotation, Text
+
+from crane.figures import mpl_private
+from crane.figures.mpl_private import Changed
 
 # -- colours, dashes ----------------------------------------------------------------------------
 
@@ -199,7 +207,7 @@ def _axis_key(axis):
     return (tuple(axis.get_view_interval()), tuple(axis.axes.bbox.extents), axis.get_visible(),
             axis.get_scale(), id(axis.get_major_locator()), id(axis.get_major_formatter()),
             id(axis.get_minor_locator()), id(axis.get_minor_formatter()),
-            repr(sorted(axis._major_tick_kw.items())), repr(sorted(axis._minor_tick_kw.items())),
+            *mpl_private.tick_keywords(axis),
             axis.get_label_position(), axis.get_ticks_position(), axis.labelpad, label.get_visible(),
             label.get_text(), str(label.get_color()), label.get_fontsize(), label.get_fontweight(),
             offset.get_visible(), offset.get_fontsize(), axis.axes.figure.dpi, axis.axes.figure.bbox.height)
@@ -213,7 +221,7 @@ class _Scene:
         self._axes_keys = {}
         self.h = fig.bbox.height
         self.px_per_pt = fig.dpi / 72.0
-        self.items, self.skipped, self._renderer = [], [], None
+        self.items, self.skipped, self.pictures, self._renderer = [], [], [], None
 
     @property
     def renderer(self):
@@ -262,13 +270,18 @@ class _Scene:
         if cached is not None and cached[0] == key and not a.stale:
             self.items.extend(cached[1])
             self.skipped.extend(cached[2])
+            self.pictures.extend(cached[3])
             return
-        first, skipped = len(self.items), len(self.skipped)
+        first, skipped, pictures = len(self.items), len(self.skipped), len(self.pictures)
         if a.get_visible():
-            self._artist(a, group)
+            try:
+                self._artist(a, group)
+            except Changed as exc:
+                del self.items[first:]
+                self.picture(a, str(exc))
         for item in self.items[first:]:
             _compact(item)
-        self.cache[id(a)] = (key, self.items[first:], self.skipped[skipped:])
+        self.cache[id(a)] = (key, self.items[first:], self.skipped[skipped:], self.pictures[pictures:])
         a.stale = False
 
     def _artist(self, a, group=None):
@@ -291,7 +304,29 @@ class _Scene:
         elif isinstance(a, Collection):
             self.collection(a)
         else:
-            self.skipped.append(type(a).__name__)
+            self.picture(a, "no translation for its kind")
+
+    def picture(self, a, why):
+        """``a`` drawn by Matplotlib alone (Agg, transparent, the figure's size and dpi), cropped
+        to the pixels it painted: an ``image`` item, and its name and ``why`` in ``pictures``."""
+        from matplotlib.backends.backend_agg import RendererAgg  # only when a picture is needed
+
+        name = type(a).__name__
+        try:
+            renderer = RendererAgg(int(round(self.fig.bbox.width)), int(round(self.fig.bbox.height)), self.fig.dpi)
+            a.draw(renderer)
+            rgba = np.asarray(renderer.buffer_rgba())
+        except Exception as exc:  # noqa: BLE001 - what Matplotlib cannot draw alone is named, not raised
+            self.skipped.append(f"{name} ({why}; cannot be drawn alone either: {type(exc).__name__})")
+            return
+        painted = rgba[..., 3] > 0
+        rows, cols = np.flatnonzero(painted.any(axis=1)), np.flatnonzero(painted.any(axis=0))
+        self.pictures.append(f"{name} ({why})")
+        if not rows.size:
+            return
+        r0, r1, c0, c1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
+        self.items.append({"k": "image", "x": float(c0), "y": float(r0), "w": int(c1 - c0), "h": int(r1 - r0),
+                           "rgba": np.ascontiguousarray(rgba[r0:r1, c0:c1], dtype=np.uint8).tobytes()})
 
     def line(self, line):
         xy = line.get_xydata()
@@ -308,7 +343,7 @@ class _Scene:
                 pts = _steps(pts, line.get_drawstyle())
             path_pts = _simplified(pts) if line.get_marker() in (None, "None", "none", " ", "") else pts
             self.items.append({"k": "path", "xy": _f32(path_pts), "stroke": stroke, "lw": lw,
-                               "dash": _dashes(line._dash_pattern, self.px_per_pt) if line.get_linestyle() != "-" else None,
+                               "dash": _dashes(mpl_private.dash_pattern(line), self.px_per_pt) if line.get_linestyle() != "-" else None,
                                "cap": line.get_solid_capstyle(), "join": line.get_solid_joinstyle(), "clip": clip})
         marker = line.get_marker()
         if marker not in (None, "None", "none", " ", ""):
@@ -331,7 +366,7 @@ class _Scene:
                 "color": css(t.get_color(), t.get_alpha()), "weight": str(t.get_fontweight()),
                 "style": t.get_fontstyle(), "ha": t.get_horizontalalignment(), "va": t.get_verticalalignment(),
                 "rot": float(t.get_rotation()), "mode": t.get_rotation_mode() or "default",
-                "ma": t.get_multialignment() if t._multialignment else None,
+                "ma": t.get_multialignment() if mpl_private.multialignment(t) else None,
                 "spacing": _spacing(t.get_linespacing()), "clip": self.clip(t) if t.get_clip_on() else None}
         if group is not None:
             item["group"] = group
@@ -349,8 +384,8 @@ class _Scene:
                                                             "offset points", "offset pixels"):
             a.update_positions(self.renderer)  # places the text and the arrow (measures one text)
         else:
-            a.set_transform(a._get_xy_transform(self.renderer, a.anncoords))
-        xy_target = a._get_xy_display()
+            a.set_transform(mpl_private.annotation_transform(a, self.renderer, a.anncoords))
+        xy_target = mpl_private.annotation_target(a)
         if not np.all(np.isfinite(xy_target)):
             return
         if a.arrow_patch is not None and a.arrow_patch.get_visible():
@@ -358,16 +393,14 @@ class _Scene:
         self.text(a)
 
     def arrow(self, p):
-        path, fillable = p._get_path_in_displaycoord()
-        paths = path if isinstance(path, (list, tuple)) else [path]
-        fills = fillable if np.iterable(fillable) else [fillable] * len(paths)
+        paths, fills = mpl_private.arrow_display_paths(p)
         for path, fill in zip(paths, fills):
             self._path_item(path, None, css(p.get_facecolor()) if fill else None, css(p.get_edgecolor()),
-                            p.get_linewidth(), p.get_linestyle(), p._dash_pattern, self.clip(p))
+                            p.get_linewidth(), p.get_linestyle(), mpl_private.dash_pattern(p), self.clip(p))
 
     def patch(self, p):
         self._path_item(p.get_path(), p.get_transform(), css(p.get_facecolor()) if p.get_fill() else None,
-                        css(p.get_edgecolor()), p.get_linewidth(), p.get_linestyle(), p._dash_pattern,
+                        css(p.get_edgecolor()), p.get_linewidth(), p.get_linestyle(), mpl_private.dash_pattern(p),
                         self.clip(p), join=p.get_joinstyle())
 
     def background(self, p):
@@ -378,7 +411,7 @@ class _Scene:
 
     def spine(self, s):
         if s.spine_type in ("left", "right", "top", "bottom"):
-            s._adjust_location()
+            mpl_private.place_spine(s)
         self.patch(s)
 
     def _path_item(self, path, trans, fill, stroke, lw_pt, ls, dash_pattern, clip, join="miter"):
@@ -406,7 +439,7 @@ class _Scene:
     def collection(self, c):
         offsets = c.get_offsets()
         if len(c.get_transforms()) and len(offsets) and not (len(offsets) == 1 and not np.any(offsets)):
-            self.skipped.append(f"{type(c).__name__} with offsets")
+            self.picture(c, "no translation for a collection with offsets")
             return
         c.update_scalarmappable()
         trans = c.get_transform()
@@ -449,19 +482,27 @@ class _Scene:
                 self.artist(a)
 
     def axis(self, axis):
-        key = _axis_key(axis)
+        try:
+            key = _axis_key(axis)
+        except Changed:
+            key = object()  # equal to no other: the axis is translated anew each scene
         cached = self.cache.get(("axis", id(axis)))
         if cached is not None and cached[0] == key:
             self.items.extend(cached[1])  # the same limits, ticks and labels as the last scene
+            self.pictures.extend(cached[2])
             return
-        first = len(self.items)
-        self._axis(axis)
+        first, pictures = len(self.items), len(self.pictures)
+        try:
+            self._axis(axis)
+        except Changed as exc:
+            del self.items[first:]
+            self.picture(axis, str(exc))
         for item in self.items[first:]:
             _compact(item)
-        self.cache[("axis", id(axis))] = (key, self.items[first:])
+        self.cache[("axis", id(axis))] = (key, self.items[first:], self.pictures[pictures:])
 
     def _axis(self, axis):
-        ticks = axis._update_ticks()
+        ticks = mpl_private.ticks_to_draw(axis)
         group = f"axis{id(axis)}"
         for tick in ticks:
             for line in (tick.gridline, tick.tick1line, tick.tick2line):
@@ -508,7 +549,9 @@ class _Scene:
             self.items[-1].update(ha="right", va="top", beyond={"group": group, "side": "bottom", "pad": 0.0})
 
     def legend(self, leg):
-        fs = leg._fontsize * self.px_per_pt
+        fs = mpl_private.legend_fontsize(leg) * self.px_per_pt
+        code, fixed = mpl_private.legend_location(leg)
+        ncols = mpl_private.legend_columns(leg)
         entries = []
         for handle, text in zip(leg.legend_handles, leg.texts):
             if handle is None or not text.get_visible():
@@ -519,7 +562,7 @@ class _Scene:
                 entry["line"] = {
                     "stroke": css(handle.get_color(), handle.get_alpha()) if ls not in ("None", " ", "", "none") else None,
                     "lw": handle.get_linewidth() * self.px_per_pt,
-                    "dash": _dashes(handle._dash_pattern, self.px_per_pt) if ls != "-" else None,
+                    "dash": _dashes(mpl_private.dash_pattern(handle), self.px_per_pt) if ls != "-" else None,
                     "marker": str(handle.get_marker()) if handle.get_marker() not in (None, "None", "none", "", " ") else None,
                     "size": handle.get_markersize() * self.px_per_pt,
                     "fill": css(handle.get_markerfacecolor(), handle.get_alpha()),
@@ -535,23 +578,23 @@ class _Scene:
                 lw = float(np.ravel(lw)[0]) if np.size(lw) else 0.0
                 entry["patch"] = {"fill": css(face), "stroke": css(edge), "lw": lw * self.px_per_pt}
             else:
-                self.skipped.append(f"legend handle {type(handle).__name__}")
+                raise Changed(f"no translation for a legend handle {type(handle).__name__}")
             entries.append(entry)
         box = leg.get_bbox_to_anchor()
         x0, y0, x1, y1 = box.extents
         frame = leg.legendPatch
         title = leg.get_title()
         self.items.append({
-            "k": "legend", "entries": entries, "size": fs, "loc": int(leg._loc) if not isinstance(leg._loc, tuple) else 0,
+            "k": "legend", "entries": entries, "size": fs, "loc": code,
             "anchor": [float(x0), float(self.h - y1), float(x1 - x0), float(y1 - y0)],
-            "ncols": int(leg._ncols), "borderpad": leg.borderpad, "labelspacing": leg.labelspacing,
+            "ncols": ncols, "borderpad": leg.borderpad, "labelspacing": leg.labelspacing,
             "handlelength": leg.handlelength, "handleheight": leg.handleheight,
             "handletextpad": leg.handletextpad, "columnspacing": leg.columnspacing,
             "borderaxespad": leg.borderaxespad,
             "frame": {"fill": css(frame.get_facecolor()), "stroke": css(frame.get_edgecolor()),
                       "lw": frame.get_linewidth() * self.px_per_pt} if leg.get_frame_on() else None,
             "title": text_runs(title.get_text()) if title.get_visible() and title.get_text() else None,
-            "fixed": [float(v) for v in leg._loc] if isinstance(leg._loc, tuple) else None,
+            "fixed": list(fixed) if fixed is not None else None,
         })
 
     def figure(self):
@@ -610,12 +653,14 @@ def _steps(pts, style):
 def figure_scene(fig, cache=None):
     """The scene of ``fig`` for the browser (a dict with bytes arrays; see the module docstring).
 
-    Returns ``{"width", "height", "items", "skipped"}``. Each item's ``"k"``:
+    Returns ``{"width", "height", "items", "pictures", "skipped"}``. Each item's ``"k"``:
     ``path`` (a polyline, NaN breaks it), ``poly`` (subpaths from ``starts``,
     filled and/or stroked), ``markers``, ``quads`` (a quadrilateral mesh with
     one colour a cell), ``text`` (lines of runs; ``beyond`` places an axis
-    label past its tick labels) and ``legend`` (entries laid out in the
-    browser at matplotlib's location code and paddings, in font sizes).
+    label past its tick labels), ``legend`` (entries laid out in the
+    browser at matplotlib's location code and paddings, in font sizes) and
+    ``image`` (an artist drawn by Matplotlib: ``w`` x ``h`` RGBA pixels at
+    ``x``, ``y``; named with the reason in ``"pictures"``).
 
     ``cache`` (a dict kept between calls for the same figure) keeps each
     axis's ticks and labels while its limits and looks stay: a slider change
@@ -624,4 +669,4 @@ def figure_scene(fig, cache=None):
     scene = _Scene(fig, cache)
     scene.figure()
     return {"width": float(fig.bbox.width), "height": float(fig.bbox.height), "items": scene.items,
-            "skipped": sorted(set(scene.skipped))}
+            "pictures": sorted(set(scene.pictures)), "skipped": sorted(set(scene.skipped))}

@@ -334,6 +334,17 @@ function drawLegend(ctx, item) {
   return [x, y, x + W, y + H];
 }
 
+// An artist the kernel could not translate, drawn there by Matplotlib: RGBA pixels at (x, y).
+function drawImage(ctx, item) {
+  const px = bytes(item.rgba);
+  if (!(item.w > 0 && item.h > 0) || px.length !== 4 * item.w * item.h) return false;
+  const tile = document.createElement('canvas');
+  tile.width = item.w; tile.height = item.h;
+  tile.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(px), item.w, item.h), 0, 0);
+  ctx.drawImage(tile, item.x, item.y, item.w, item.h);  // blended over what is below, as Agg does
+  return true;
+}
+
 function placeBeyond(item, groups) {
   const g = groups[item.beyond.group], pad = item.beyond.pad;
   const t = {...item};
@@ -345,7 +356,7 @@ function placeBeyond(item, groups) {
 }
 
 function paint(ctx, scene) {
-  const groups = {}, texts = [];
+  const groups = {}, texts = [], unknown = [];
   ctx.clearRect(0, 0, scene.width, scene.height);
   for (const item of scene.items) {
     switch (item.k) {
@@ -353,6 +364,7 @@ function paint(ctx, scene) {
       case 'poly': drawPoly(ctx, item); break;
       case 'markers': drawMarkers(ctx, item); break;
       case 'quads': drawQuads(ctx, item); break;
+      case 'image': if (!drawImage(ctx, item)) unknown.push('image of the wrong size'); break;
       case 'legend': {
         drawLegend(ctx, item);
         for (const e of item.entries) texts.push(e.lines.map(r => r.map(x => x[0]).join('')).join(' '));
@@ -369,9 +381,10 @@ function paint(ctx, scene) {
         texts.push(item.lines.map(r => r.map(x => x[0]).join('')).join(' '));
         break;
       }
+      default: unknown.push(String(item.k));  // a kernel newer than this view: named, not lost in silence
     }
   }
-  return texts;
+  return {texts, unknown};
 }
 
 // The arrays of a message's items: {"$buffer": k} -> the k-th binary buffer.
@@ -391,7 +404,17 @@ function render({model, el}) {
   const canvas = document.createElement('canvas');
   canvas.setAttribute('role', 'img');
   box.appendChild(canvas);
+  const note = document.createElement('div');
+  note.className = 'crane-figure-note';
+  note.style.cssText = `font: 12px ${FONT}; line-height: 1.3; color: #8a4b00; margin: 2px 0; white-space: normal;`;
+  box.appendChild(note);
   el.appendChild(box);
+  let unknownNote = '';
+  function showNote() {
+    const text = [model.get('notice') || '', unknownNote].filter(Boolean).join(' ');
+    note.textContent = text;
+    note.style.display = text ? 'block' : 'none';
+  }
   const off = document.createElement('canvas');
   let frames = 0, scene = model.get('first_scene'), pending = null;
 
@@ -409,7 +432,9 @@ function render({model, el}) {
     const start = performance.now();
     const octx = off.getContext('2d');
     octx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const texts = paint(octx, scene);
+    const {texts, unknown} = paint(octx, scene);
+    const seen = unknown.length ? `Not drawn by this view (reload the page): ${[...new Set(unknown)].join(', ')}.` : '';
+    if (seen !== unknownNote) { unknownNote = seen; showNote(); }
     frames += 1;
     // what the figure says, for screen readers and for the tests that read it
     canvas.setAttribute('aria-label', texts.join(' | '));
@@ -453,11 +478,13 @@ function render({model, el}) {
   }
 
   model.on('msg:custom', onMessage);
+  model.on('change:notice', showNote);
+  showNote();
   box.__cranePaint = draw;  // for the benchmark of the paint alone
   const unforward = forwardInputs(model);
   draw();
   model.send({kind: 'resend'});  // the figure as it is now, which may be newer than the first scene
-  return () => { model.off('msg:custom', onMessage); unforward(); };
+  return () => { model.off('msg:custom', onMessage); model.off('change:notice', showNote); unforward(); };
 }
 
 // The sliders that drive this figure: their values go to the kernel as the hand moves them.

@@ -88,6 +88,9 @@ class FigureView(anywidget.AnyWidget):
     #: Model ids of the sliders that drive the figure: the view sends their values as they move
     #: (``{"kind": "input", "index", "value"}``), without waiting for ipywidgets' one message in flight.
     inputs = traitlets.List(traitlets.Unicode()).tag(sync=True)
+    #: One line under the figure naming what the browser shows as Matplotlib's picture instead
+    #: of drawing it live (the scene's ``pictures``), or cannot show (``skipped``); empty when none.
+    notice = traitlets.Unicode("").tag(sync=True)
 
     def __init__(self, fig, send=True, **kwargs):
         super().__init__(**kwargs)
@@ -112,6 +115,9 @@ class FigureView(anywidget.AnyWidget):
         start = time.perf_counter() if since is None else since
         old, scene = self.scene, figure_scene(self.fig, self._cache)
         self.scene, self.kernel_ms = scene, 1e3 * (time.perf_counter() - start)
+        notice = scene_notice(scene)
+        if notice != self.notice:
+            self.notice = notice
         self.values = [float(v) for v in values] if values is not None else []
         self.frame += 1
         if not self.first_scene:  # the first one goes as the widget's state
@@ -164,6 +170,24 @@ class FigureView(anywidget.AnyWidget):
         if self.on_input is not None:
             self.on_input(index, value)
         return None
+
+
+def scene_notice(scene):
+    """The line that names a scene's pictures and what it left out, or "" when it has neither.
+
+    Examples
+    --------
+    >>> scene_notice({"pictures": ["Legend (Legend._ncols is gone)"], "skipped": []})
+    'Drawn by Matplotlib as a still picture, not live: Legend (Legend._ncols is gone).'
+    >>> scene_notice({"pictures": [], "skipped": []})
+    ''
+    """
+    parts = []
+    if scene.get("pictures"):
+        parts.append("Drawn by Matplotlib as a still picture, not live: " + "; ".join(scene["pictures"]) + ".")
+    if scene.get("skipped"):
+        parts.append("Not shown here (see the exported figure): " + "; ".join(scene["skipped"]) + ".")
+    return " ".join(parts)
 
 
 def finite_number(value):
