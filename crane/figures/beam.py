@@ -11,7 +11,7 @@ Lengths in mm, moments in kN m, times in s or ms on screen; SI in the data.
 """
 import numpy as np
 
-from crane.figures.plotting import fit_y, lecture_text, live_figure, text_size
+from crane.figures.plotting import fit_y, lecture_mode, lecture_text, live_figure, text_size
 from crane.params.units import KN, MM
 
 BEAM_COLOR = "#2c5d9e"
@@ -71,7 +71,8 @@ class BeamRunFigure:
             self.ax_q, "Deflection under\nthe trolley $q_1$ [mm]", "three masses at $a$", "static $q_{1st}$")
         self.m_beam, self.m_three, self.m_static, self.m_now = _time_panel(
             self.ax_m, "Moment under\nthe trolley $M$ [kN m]", r"three masses: $\psi(t)\,Pab/L$", "static $Pab/L$")
-        self.title = self.ax_span.set_title("", fontsize=text_size(10), loc="left", pad=22)
+        # above the legend, which stands on the axes' top (taller in the lecture's larger text)
+        self.title = self.ax_span.set_title("", fontsize=text_size(10), loc="left", pad=28 if lecture_mode() else 22)
 
     def show(self, beam, three, t_index):
         """Draw a beam run and a three-mass run (:class:`crane.numerics.results.Result`) at sample ``t_index``.

@@ -154,6 +154,35 @@ def text_size(pt):
     return max(pt, LECTURE_MIN_TEXT_PT) if lecture_mode() else pt
 
 
+def labelled_contours(ax, x, y, values, levels, fmt, fontsize, **style):
+    """``ax.contour`` with ``ax.clabel`` labels, leaving out the levels whose labels would cover
+    another's (where contours crowd, in a corner of a map); returns the ContourSet.
+
+    The labels are first placed without breaking the lines and measured; a level is kept when its
+    labels overlap none of the levels kept before it (in the order of ``levels``). Then the kept
+    levels are labelled for good, inline. Every contour line is drawn; only labels are left out.
+    """
+    kept = []
+    if levels:
+        trial = ax.contour(x, y, values, levels=levels, **style)
+        texts = ax.clabel(trial, fmt=fmt, fontsize=fontsize, inline=False)
+        renderer = ax.figure.canvas.get_renderer()
+        boxes = {}
+        for text, index in zip(texts, trial.labelCValues):  # the index of each label's level
+            boxes.setdefault(float(trial.levels[index]), []).append(text.get_window_extent(renderer).padded(2.0))
+        trial.remove()
+        taken = []
+        for level in levels:
+            mine = boxes.get(float(level), [])
+            if not any(a.overlaps(b) for a in mine for b in taken):
+                kept.append(level)
+                taken.extend(mine)
+    contours = ax.contour(x, y, values, levels=levels, **style)
+    if kept:
+        ax.clabel(contours, levels=kept, fmt=fmt, fontsize=fontsize)
+    return contours
+
+
 def live_figure(nrows=None, ncols=1, figsize=(8.0, 5.0), margins=None, layout=None, **kwargs):
     """A figure for a live widget: a plain matplotlib figure (Agg canvas), not pyplot's.
 

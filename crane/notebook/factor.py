@@ -32,7 +32,7 @@ from crane.analysis.factor import (MAP_POINTS, MAPS, PLOTTED_CODES, SCENARIOS, S
                                    case_factors, code_column, factor_map, factors_over_speed, liftoff_jerk_speed,
                                    map_values, simulated_at_speed, standards_over_speed)
 from crane.analysis.stress import DYNAMIC_COEFFICIENT_PAPER
-from crane.figures.plotting import label, live_figure, text_size
+from crane.figures.plotting import label, labelled_contours, live_figure, text_size
 from crane.numerics.solvers import solve
 from crane.params.errors import CraneInputError
 from crane.params.parameters import SLIDERS, CraneParameters
@@ -454,8 +454,8 @@ class MapExplorer(LectureFigure):
         self.mesh = ax.pcolormesh(s.x, s.y, values.T, shading="nearest", cmap="viridis",
                                   norm=increment_norm(lo, hi), rasterized=True)
         levels = [c for c in CONTOUR_LEVELS if lo < c < hi and c != DYNAMIC_COEFFICIENT_PAPER]
-        self.contours = ax.contour(s.x, s.y, values.T, levels=levels, colors="k", linewidths=1.2)
-        ax.clabel(self.contours, fmt="%.2f", fontsize=text_size(9))
+        self.contours = labelled_contours(ax, s.x, s.y, values.T, levels, "%.2f", text_size(9), colors="k",
+                                          linewidths=1.2)
         self.highlight = None
         if lo < DYNAMIC_COEFFICIENT_PAPER < hi:
             self.highlight = ax.contour(s.x, s.y, values.T, levels=[DYNAMIC_COEFFICIENT_PAPER], colors="white",

@@ -34,7 +34,7 @@ from crane.analysis.motion import (RK4_STEPS_MS, RK4_WINDOW_S, braking_height, b
                                    girder_stress, ground_advice, ground_clearance, lifting_clearance,
                                    lifting_reference_peak, rk4_versus_exact)
 from crane.analysis.stress import SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER
-from crane.figures.plotting import fit_y, label, live_figure, screen
+from crane.figures.plotting import fit_y, label, lecture_mode, live_figure, screen
 from crane.figures.report import ZOOM_S
 from crane.numerics.rk4_stability import max_amplification, stiffest_mode
 from crane.numerics.solvers import default_t_end, solve
@@ -129,7 +129,9 @@ class MotionExplorer(LiveFigure):
     # -- figure -----------------------------------------------------------------
     def _build(self, fig):
         grid = fig.add_gridspec(2, 3, height_ratios=(1.25, 1.0), left=0.085, right=0.93, bottom=0.115,
-                                top=0.87, wspace=0.45, hspace=0.5)
+                                top=0.84 if lecture_mode() else 0.87, wspace=0.45,
+                                # room between the rows for the top's time label and the rope panel's label
+                                hspace=0.8 if lecture_mode() else 0.7)
         self.ax_q1 = fig.add_subplot(grid[0, :2])
         self.ax_zoom = fig.add_subplot(grid[0, 2])
         self.ax_S = fig.add_subplot(grid[1, 0])

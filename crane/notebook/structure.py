@@ -148,6 +148,8 @@ class MassReductionExplorer(LiveFigure):
 COORD_COLORS = ("#2c5d9e", "#d08a2e", "#4e9a4e")
 MODE_COLORS = {"rigid": "0.45", "rope": "#d08a2e", "girder": "#2c5d9e"}
 MODE_TITLES = {"rigid": "drum rigid-body mode", "rope": "rope mode (load vs. $m_3$)", "girder": "girder mode"}
+#: The same, broken where a mode panel's title would run into its neighbour's.
+MODE_PANEL_TITLES = {"rigid": "drum\nrigid-body mode", "rope": "rope mode\n(load vs. $m_3$)", "girder": "girder\nmode"}
 
 
 class StiffnessExplorer(LiveFigure):
@@ -264,7 +266,7 @@ class StiffnessExplorer(LiveFigure):
             f, phi = self.modes[name]
             for bar, value in zip(self.bars[name], phi):
                 bar.set_height(value)
-            ax.set_title(f"{MODE_TITLES[name]}\n$f$ = {f:.2f} Hz", fontsize=9.5)
+            ax.set_title(f"{MODE_PANEL_TITLES[name]}\n$f$ = {f:.2f} Hz", fontsize=9.5)
         ext_modes = mode_frequencies(p, variant="rope-loaded") if show_ext else None
         self.values = dict(c1=p.c1, c_ue=p.c_ue, q1_static=p.q1_static, f_st=p.f_st,
                            **{f"f_{n}": self.modes[n][0] for n in MODE_NAMES})
