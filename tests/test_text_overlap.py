@@ -14,6 +14,7 @@ from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 
 from crane.figures import mpl_private
+from crane.notebook.widgets import slider_range
 
 TOLERANCE_PX = 1.0
 
@@ -69,8 +70,9 @@ def settings(explorer):
     yield "start", None, None
     for name, slider in explorer.sliders.items():
         if isinstance(slider, (W.FloatSlider, W.IntSlider, W.FloatLogSlider)):
-            yield f"{name}=min", slider, slider.min
-            yield f"{name}=max", slider, slider.max
+            low, high = slider_range(slider)  # a FloatLogSlider's min and max are exponents
+            yield f"{name}=min", slider, low
+            yield f"{name}=max", slider, high
 
 
 @pytest.mark.parametrize("lecture", [False, True], ids=["notebook", "lecture"])
