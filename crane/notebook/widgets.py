@@ -192,6 +192,8 @@ class LiveFigure:
         self._controls = list(controls)
         self._start = {id(w): w.value for w in (*sliders.values(), *controls)}
         self._resetting = False
+        # the value the page shows for a slider whose exact start the kernel kept (its grid point)
+        self._on_page = {}
         self.notice = W.HTML(layout=W.Layout(min_height="0"))  # a typed value outside a range, answered
         self.view.on_typed = self._on_typed
         rows = [*sliders.values(), *controls]
@@ -242,9 +244,14 @@ class LiveFigure:
             owner = change["owner"]
             start = self._start_value(owner, change["new"])
             if start != change["new"]:
+                self._on_page[id(owner)] = change["new"]
                 with owner._lock_property(value=start):
                     owner.value = start  # observed again, with the exact start value
                 return
+            if change["new"] != self._start.get(id(owner)):
+                self._on_page.pop(id(owner), None)
+        elif change is not None:
+            self._on_page.pop(id(change["owner"]), None)  # set in the kernel: the page gets this value
         loop = _running_loop()
         if loop is not None and change is not None and _from_browser(change):
             self._refresh_soon(loop)
@@ -270,7 +277,12 @@ class LiveFigure:
         value = min(max(value, low), high)
         if isinstance(slider, W.IntSlider):
             value = int(round(value))
-        value = self._start_value(slider, value)
+        start = self._start_value(slider, value)
+        if start != value:
+            self._on_page[id(slider)] = value
+        elif value != self._start.get(id(slider)):
+            self._on_page.pop(id(slider), None)
+        value = start
         with slider._lock_property(value=value):
             slider.value = value
 
@@ -308,7 +320,9 @@ class LiveFigure:
 
     def redraw(self, since=None):
         """Send the figure as it is now to the browser (:meth:`FigureView.show`)."""
-        self.view.show(since=since, values=[s.value for s in self._inputs])
+        # the values as the page shows them (a kept start value as its grid point), so that a page
+        # can see which of its slider settings the figure shows
+        self.view.show(since=since, values=[self._on_page.get(id(s), s.value) for s in self._inputs])
 
     def _start_value(self, slider, value):
         """The slider's exact start value when ``value`` from the browser is within half a step
@@ -332,6 +346,7 @@ class LiveFigure:
     def reset(self):
         """Every slider and control back to the value this explorer started with; one update."""
         self._resetting = True
+        self._on_page.clear()
         try:
             for widget in (*self.sliders.values(), *self._controls):
                 widget.value = self._start[id(widget)]
