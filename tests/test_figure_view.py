@@ -74,9 +74,10 @@ def test_the_data_lines_are_where_matplotlib_puts_them(lifting):
     assert match, "q1(t) is not in the scene"
     shown = match[0]
     assert len(shown) < len(px)  # simplified: fewer points than the 3001 samples...
-    # ...but the peak (the smallest canvas y) and the lowest point are kept exactly
-    assert shown[:, 1].min() == pytest.approx(px[:, 1].min(), abs=0.01)
-    assert shown[:, 1].max() == pytest.approx(px[:, 1].max(), abs=0.01)
+    # ...but the peak (the smallest canvas y) and the lowest point are kept (Matplotlib 3.11's path
+    # simplification keeps them exactly, 3.10's within 0.02 px)
+    assert shown[:, 1].min() == pytest.approx(px[:, 1].min(), abs=0.05)
+    assert shown[:, 1].max() == pytest.approx(px[:, 1].max(), abs=0.05)
     # and every sample lies within half a pixel of the polyline drawn
     a, b = shown[:-1].astype(float), shown[1:].astype(float)
     ab = b - a
@@ -99,8 +100,8 @@ def test_tick_labels_are_those_of_a_real_draw(lifting):
     fig = lifting.fig
     scene = figure_scene(fig)
     fig.canvas.draw()
-    texts = {(i["lines"][0][0][0] if i["lines"][0] else "", round(i["x"]), round(i["y"]))
-             for i in scene["items"] if i["k"] == "text" and i["lines"] and i["lines"][0]}
+    texts = [(i["lines"][0][0][0] if i["lines"][0] else "", i["x"], i["y"])
+             for i in scene["items"] if i["k"] == "text" and i["lines"] and i["lines"][0]]
     for ax in (lifting.ax_q1, lifting.ax_S, lifting.ax_q3):
         for label in [*ax.get_xticklabels(), *ax.get_yticklabels()]:
             x, y = label.get_transform().transform(label.get_position())
@@ -109,8 +110,10 @@ def test_tick_labels_are_those_of_a_real_draw(lifting):
             lo, hi = sorted((ax.xaxis if is_x else ax.yaxis).get_view_interval())
             if not label.get_visible() or not label.get_text() or not lo - 1e-9 * (hi - lo) <= loc <= hi + 1e-9 * (hi - lo):
                 continue  # a tick outside the view, not drawn
-            key = (label.get_text(), round(x), round(fig.bbox.height - y))
-            assert key in texts, f"tick label {key} of a draw is not in the scene"
+            key = (label.get_text(), x, fig.bbox.height - y)
+            # the same text within half a pixel (positions round differently between releases)
+            assert any(t == key[0] and abs(tx - key[1]) <= 0.5 and abs(ty - key[2]) <= 0.5 for t, tx, ty in texts), \
+                f"tick label {key} of a draw is not in the scene"
 
 
 def test_the_cache_changes_nothing(lifting):

@@ -103,3 +103,10 @@ def test_a_missing_name_is_a_changed_error_not_an_attribute_error():
         mpl_private.legend_columns(Bare())
     with pytest.raises(mpl_private.Changed):
         mpl_private.ticks_to_draw(Bare())
+
+
+def test_line_spacing(figure):
+    _, _, _, text, plain, _, _ = figure
+    text.set_linespacing(1.5)
+    assert mpl_private.line_spacing(text) == 1.5
+    assert mpl_private.line_spacing(plain) == 1.2  # Matplotlib's default

@@ -72,7 +72,7 @@ class BeamRunFigure:
         self.m_beam, self.m_three, self.m_static, self.m_now = _time_panel(
             self.ax_m, "Moment under\nthe trolley $M$ [kN m]", r"three masses: $\psi(t)\,Pab/L$", "static $Pab/L$")
         # above the legend, which stands on the axes' top (taller in the lecture's larger text)
-        self.title = self.ax_span.set_title("", fontsize=text_size(10), loc="left", pad=28 if lecture_mode() else 22)
+        self.title = self.ax_span.set_title("", fontsize=text_size(10), loc="left", pad=30 if lecture_mode() else 26)
 
     def show(self, beam, three, t_index):
         """Draw a beam run and a three-mass run (:class:`crane.numerics.results.Result`) at sample ``t_index``.

@@ -23,7 +23,7 @@ NAMES = (
     "Line2D._dash_pattern", "Patch._dash_pattern", "Text._multialignment",
     "Annotation._get_xy_transform", "Annotation._get_xy_display",
     "FancyArrowPatch._get_path_in_displaycoord", "Spine._adjust_location",
-    "Legend._fontsize", "Legend._loc", "Legend._ncols",
+    "Legend._fontsize", "Legend._loc", "Legend._ncols", "Text._linespacing",
 )
 
 
@@ -76,6 +76,18 @@ def multialignment(text):
     """The alignment of a text's lines when set explicitly, else None (``Text._multialignment``:
     the public getter answers "left" also when nothing was set)."""
     return _read(text, "_multialignment", lambda v: v is None or isinstance(v, str))
+
+
+def line_spacing(text):
+    """A text's line spacing in font sizes: ``Text.get_linespacing()`` (public from Matplotlib
+    3.11 on, where it may answer "normal": 1.2), before that ``Text._linespacing``."""
+    getter = getattr(text, "get_linespacing", None)
+    value = getter() if callable(getter) else _read(text, "_linespacing")
+    if value == "normal":
+        return 1.2
+    if not isinstance(value, (int, float)) or not value > 0:
+        raise Changed(f"a text's line spacing has changed its form: {value!r:.80}")
+    return float(value)
 
 
 def annotation_transform(annotation, renderer, coords):

@@ -61,11 +61,6 @@ def _dashes(pattern, px_per_pt):
     return [float(s) * px_per_pt for s in seq]
 
 
-def _spacing(value):
-    """Line spacing in font sizes (matplotlib's "normal" is 1.2)."""
-    return float(value) if isinstance(value, (int, float)) else 1.2
-
-
 def _f32(xy):
     return np.ascontiguousarray(xy, dtype="<f4").tobytes()
 
@@ -367,7 +362,7 @@ class _Scene:
                 "style": t.get_fontstyle(), "ha": t.get_horizontalalignment(), "va": t.get_verticalalignment(),
                 "rot": float(t.get_rotation()), "mode": t.get_rotation_mode() or "default",
                 "ma": t.get_multialignment() if mpl_private.multialignment(t) else None,
-                "spacing": _spacing(t.get_linespacing()), "clip": self.clip(t) if t.get_clip_on() else None}
+                "spacing": mpl_private.line_spacing(t), "clip": self.clip(t) if t.get_clip_on() else None}
         if group is not None:
             item["group"] = group
         patch = t.get_bbox_patch()

@@ -129,7 +129,7 @@ class MotionExplorer(LiveFigure):
     # -- figure -----------------------------------------------------------------
     def _build(self, fig):
         grid = fig.add_gridspec(2, 3, height_ratios=(1.25, 1.0), left=0.085, right=0.93, bottom=0.115,
-                                top=0.84 if lecture_mode() else 0.87, wspace=0.45,
+                                top=0.84 if lecture_mode() else 0.87, wspace=0.5,
                                 # room between the rows for the top's time label and the rope panel's label
                                 hspace=0.8 if lecture_mode() else 0.7)
         self.ax_q1 = fig.add_subplot(grid[0, :2])

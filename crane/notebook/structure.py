@@ -259,7 +259,7 @@ class StiffnessExplorer(LiveFigure):
         self.cursor.set_xdata([l, l])
         s = self.sliders
         self.ax_f.set_title(f"Lifting: $L$ = {s['L'].value:g} m, $I$ = {s['I'].value:.0f} cm$^4$, "
-                            f"$d$ = {s['d'].value:g} mm, $l$ = {l:g} m", fontsize=9.5)
+                            f"$d$ = {s['d'].value:g} mm, $l$ = {l:g} m", fontsize=9.5, pad=9)
         top = max(float(self.table.to_numpy().max()), float(ext.to_numpy().max()) if show_ext else 0.0)
         self.ax_f.set_ylim(-0.03 * top, 1.12 * top)
         for ax, name in zip(self.ax_modes, MODE_NAMES):
