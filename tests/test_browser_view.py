@@ -4,7 +4,10 @@ stand-in for the widget's model: what it does with what the kernel cannot transl
 - an artist the scene sends as Matplotlib's picture (``image`` item) is painted in its place,
   pixel for pixel, and the notice under the figure names it;
 - an item of a kind this view does not know (a kernel newer than the page) is named under the
-  figure, not lost in silence; the rest is painted.
+  figure, not lost in silence; the rest is painted;
+- zoom, pan and home: the buttons choose the mode, a rectangle dragged with the mouse sends the
+  zoom of the axes under it in the scene's pixels, a drag in pan mode the distance, a double-click
+  home (the kernel's side: tests/test_figure_view.py).
 """
 import base64
 from contextlib import contextmanager
@@ -31,7 +34,8 @@ const buffers = data.buffers.map(b => Uint8Array.from(atob(b), c => c.charCodeAt
 for (const item of data.scene.items) for (const key of ['xy', 'rgba'])
   if (item[key] && item[key].$buffer !== undefined) item[key] = buffers[item[key].$buffer];
 const state = {first_scene: data.scene, notice: data.notice, inputs: []};
-const model = {get: k => state[k], on() {}, off() {}, send() {}};
+window.__sent = [];
+const model = {get: k => state[k], on() {}, off() {}, send(m) { window.__sent.push(m); }};
 view.render({model, el: document.getElementById('el')});
 document.body.dataset.ready = '1';
 </script></body></html>"""
@@ -106,3 +110,44 @@ def test_an_unknown_item_is_named_and_the_rest_painted(chromium, tmp_path):
     red = (pixels[..., 0] > 200) & (pixels[..., 1] < 60) & (pixels[..., 2] < 60)
     assert red.sum() > 200  # the line is there
     assert note == "Not drawn by this view (reload the page): hologram."
+
+
+def test_zoom_pan_and_home_send_what_the_hand_did(chromium, tmp_path):
+    fig, axes = live_figure(1, 2, figsize=(6, 3))
+    for ax in axes:
+        ax.plot([0, 1], [0, 1])
+    fig.canvas.draw()
+    scene = figure_scene(fig)
+    page_of(tmp_path, scene)
+    right = scene["axes"][1]
+    with served(tmp_path) as url, B.launch_browser(chromium) as browser:
+        page = B.new_context(browser, {"width": 800, "height": 500}).new_page()
+        page.goto(url + "/index.html")
+        page.wait_for_selector("body[data-ready='1'] .crane-figure canvas", timeout=30_000)
+        origin = page.evaluate("() => { const r = document.querySelector('.crane-figure canvas').getBoundingClientRect(); return [r.left, r.top]; }")
+        at = lambda x, y: (origin[0] + x, origin[1] + y)  # noqa: E731 - scene pixels to the page's
+        sent = lambda: page.evaluate("() => window.__sent.filter(m => m.kind !== 'resend')")  # noqa: E731
+        # without a mode a drag does nothing (a student scrolling past is not zooming)
+        x0, y0 = right[0] + 20, right[1] + 20
+        page.mouse.move(*at(x0, y0)); page.mouse.down(); page.mouse.move(*at(x0 + 60, y0 + 40)); page.mouse.up()
+        assert sent() == []
+        page.click("button[data-tool=zoom]")
+        assert page.evaluate("() => document.querySelector('.crane-figure').dataset.mode") == "zoom"
+        page.mouse.move(*at(x0, y0)); page.mouse.down()
+        page.mouse.move(*at(x0 + 30, y0 + 20), steps=3); page.mouse.move(*at(x0 + 60, y0 + 40), steps=3)
+        shown = page.evaluate("() => [...document.querySelectorAll('.crane-figure div')].some(d => d.style.border.includes('dashed') && d.style.display === 'block')")
+        page.mouse.up()
+        (zoom,) = sent()
+        assert shown, "no rectangle while dragging"
+        assert zoom["kind"] == "zoom" and zoom["axes"] == 1
+        assert zoom["box"] == pytest.approx([x0, y0, x0 + 60, y0 + 40], abs=1.0)
+        page.click("button[data-tool=pan]")
+        page.mouse.move(*at(x0, y0)); page.mouse.down(); page.mouse.move(*at(x0 + 25, y0 - 10), steps=4); page.mouse.up()
+        pans = [m for m in sent() if m["kind"] == "pan"]
+        assert pans and all(m["axes"] == 1 for m in pans)
+        assert np.sum([m["by"] for m in pans], axis=0) == pytest.approx([25, -10], abs=1.0)
+        page.mouse.dblclick(*at(x0, y0))
+        assert sent()[-1] == {"kind": "home", "axes": 1}
+        page.click("button[data-tool=home]")
+        assert sent()[-1] == {"kind": "home", "axes": -1}
+        page.screenshot(path=str(tmp_path / "tools.png"))

@@ -323,3 +323,82 @@ def test_a_failing_handler_is_counted_not_raised(lifting, monkeypatch):
     ignored = lifting.view.ignored.copy()
     lifting.view._on_view_msg(lifting.view, {"kind": "input", "index": 0, "value": 1.0}, [])
     assert lifting.view.ignored - ignored == {"handler failed": 1}
+
+
+def zoom_box(ax, fig, x, y):
+    """The pixel rectangle of the scene (origin top left) over data ranges x and y of ``ax``."""
+    (a, b), (c, d) = ax.transData.transform([(x[0], y[0]), (x[1], y[1])])
+    h = fig.bbox.height
+    return [float(a), float(h - b), float(c), float(h - d)]
+
+
+def test_zoom_is_kept_while_the_sliders_move_and_home_gives_the_explorers_view_back():
+    """A rectangle over the first 50 ms of q1(t) zooms there; a slider moved keeps the zoom (the
+    curve is the new one); the limits are the figure's own (what an export saves); home gives the
+    explorer's limits back."""
+    from crane.notebook.motion import LiftingExplorer
+
+    explorer = LiftingExplorer()
+    explorer.widget
+    view, ax, fig = explorer.view, explorer.ax_q1, explorer.fig
+    k = fig.axes.index(ax)
+    assert view.scene["axes"][k] is not None
+    view._on_view_msg(view, {"kind": "zoom", "axes": k, "box": zoom_box(ax, fig, (0.0, 0.05), (1.3, 2.0))}, [])
+    assert ax.get_xlim() == pytest.approx((0.0, 0.05), abs=1e-9) and ax.get_ylim() == pytest.approx((1.3, 2.0))
+    frame = view.frame
+    explorer.set(T=2.5)
+    assert view.frame > frame and ax.get_xlim() == pytest.approx((0.0, 0.05), abs=1e-9)
+    assert explorer.result.params.T == 2.5
+    explorer.set(T=1.5)
+    view._on_view_msg(view, {"kind": "home", "axes": k}, [])
+    # the limits an explorer never zoomed has after the same moves (its y range only grows)
+    twin = LiftingExplorer()
+    twin.widget
+    twin.set(T=2.5).set(T=1.5)
+    assert (ax.get_xlim(), ax.get_ylim()) == (twin.ax_q1.get_xlim(), twin.ax_q1.get_ylim()) and view.zoomed == {}
+    assert not view.ignored
+
+
+def test_pan_moves_the_view_by_the_drag():
+    from crane.notebook.motion import LiftingExplorer
+
+    explorer = LiftingExplorer()
+    explorer.widget
+    view, ax, fig = explorer.view, explorer.ax_q1, explorer.fig
+    k = fig.axes.index(ax)
+    x0, x1 = ax.get_xlim()
+    per_px = (x1 - x0) / ax.bbox.width
+    view._on_view_msg(view, {"kind": "pan", "axes": k, "by": [50.0, 0.0]}, [])  # dragged 50 px right
+    assert ax.get_xlim() == pytest.approx((x0 - 50 * per_px, x1 - 50 * per_px))
+    view._on_view_msg(view, {"kind": "home", "axes": -1}, [])
+    assert ax.get_xlim() == pytest.approx((x0, x1))
+
+
+def test_a_twin_axes_zooms_with_its_partner():
+    """The drum panel's two y scales (speed and travel) share one place: a zoom sets both."""
+    from crane.notebook.motion import LiftingExplorer
+
+    explorer = LiftingExplorer()
+    explorer.widget
+    view, fig = explorer.view, explorer.fig
+    drum, travel = explorer.ax_drum, explorer.ax_q3
+    k = fig.axes.index(drum)
+    view._on_view_msg(view, {"kind": "zoom", "axes": k, "box": zoom_box(drum, fig, (0.0, 1.0), (0.0, 0.1))}, [])
+    assert drum.get_xlim() == pytest.approx((0.0, 1.0)) and travel.get_xlim() == pytest.approx((0.0, 1.0))
+    assert set(view.zoomed) == {fig.axes.index(drum), fig.axes.index(travel)}
+
+
+@pytest.mark.parametrize("content, reason", [
+    ({"kind": "zoom", "axes": 99, "box": [0, 0, 10, 10]}, "bad axes"),
+    ({"kind": "zoom", "axes": "0", "box": [0, 0, 10, 10]}, "bad axes"),
+    ({"kind": "zoom", "axes": 0, "box": [0, 0, 10]}, "bad value"),
+    ({"kind": "zoom", "axes": 0, "box": [0, 0, float("nan"), 10]}, "bad value"),
+    ({"kind": "pan", "axes": 0, "by": ["1", 2]}, "bad value"),
+    ({"kind": "home", "axes": True}, "bad axes"),
+])
+def test_a_bad_navigation_message_is_ignored_and_counted(lifting, content, reason):
+    limits = [(a.get_xlim(), a.get_ylim()) for a in lifting.fig.axes]
+    before = lifting.view.ignored[reason]
+    lifting.view._on_view_msg(lifting.view, content, [])
+    assert lifting.view.ignored[reason] == before + 1
+    assert [(a.get_xlim(), a.get_ylim()) for a in lifting.fig.axes] == limits

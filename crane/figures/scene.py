@@ -648,7 +648,8 @@ def _steps(pts, style):
 def figure_scene(fig, cache=None):
     """The scene of ``fig`` for the browser (a dict with bytes arrays; see the module docstring).
 
-    Returns ``{"width", "height", "items", "pictures", "skipped"}``. Each item's ``"k"``:
+    Returns ``{"width", "height", "items", "axes", "pictures", "skipped"}`` (``axes``: see
+    :func:`axes_boxes`). Each item's ``"k"``:
     ``path`` (a polyline, NaN breaks it), ``poly`` (subpaths from ``starts``,
     filled and/or stroked), ``markers``, ``quads`` (a quadrilateral mesh with
     one colour a cell), ``text`` (lines of runs; ``beyond`` places an axis
@@ -664,4 +665,19 @@ def figure_scene(fig, cache=None):
     scene = _Scene(fig, cache)
     scene.figure()
     return {"width": float(fig.bbox.width), "height": float(fig.bbox.height), "items": scene.items,
-            "pictures": sorted(set(scene.pictures)), "skipped": sorted(set(scene.skipped))}
+            "axes": axes_boxes(fig), "pictures": sorted(set(scene.pictures)), "skipped": sorted(set(scene.skipped))}
+
+
+def axes_boxes(fig):
+    """[x, y, width, height] in the scene's pixels of each of ``fig.axes`` a student may zoom and
+    pan (visible, navigable, not a colour bar), else None: where the view takes zoom and pan."""
+    height = fig.bbox.height
+    boxes = []
+    for ax in fig.axes:
+        if ax.get_visible() and ax.get_navigate() and ax.get_label() != "<colorbar>":
+            x0, y0, x1, y1 = ax.bbox.extents
+            boxes.append([round(float(x0), 2), round(float(height - y1), 2), round(float(x1 - x0), 2),
+                          round(float(y1 - y0), 2)])
+        else:
+            boxes.append(None)
+    return boxes

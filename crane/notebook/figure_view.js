@@ -404,6 +404,8 @@ function render({model, el}) {
   const canvas = document.createElement('canvas');
   canvas.setAttribute('role', 'img');
   box.appendChild(canvas);
+  box.style.position = 'relative';
+  const nav = navigation(model, box, canvas, () => scene);
   const note = document.createElement('div');
   note.className = 'crane-figure-note';
   note.style.cssText = `font: 12px ${FONT}; line-height: 1.3; color: #8a4b00; margin: 2px 0; white-space: normal;`;
@@ -462,7 +464,7 @@ function render({model, el}) {
     if (!msg || !msg.kind) return;
     if (msg.kind === 'full') {
       scene = {frame: msg.frame, width: msg.width, height: msg.height, kernel_ms: msg.kernel_ms,
-               values: msg.values, items: unpack(msg.items, buffers)};
+               values: msg.values, axes: msg.axes, items: unpack(msg.items, buffers)};
     } else if (msg.kind === 'patch') {
       if (!scene || scene.frame !== msg.base || scene.items.length !== msg.n) {
         model.send({kind: 'resend'});  // missed a frame: ask for all of it
@@ -470,7 +472,8 @@ function render({model, el}) {
       }
       const items = scene.items.slice();
       unpack(msg.items, buffers).forEach((item, j) => { items[msg.index[j]] = item; });
-      scene = {...scene, frame: msg.frame, kernel_ms: msg.kernel_ms, values: msg.values, items};
+      scene = {...scene, frame: msg.frame, kernel_ms: msg.kernel_ms, values: msg.values, axes: msg.axes || scene.axes,
+               items};
     } else {
       return;
     }
@@ -484,7 +487,100 @@ function render({model, el}) {
   const unforward = forwardInputs(model);
   draw();
   model.send({kind: 'resend'});  // the figure as it is now, which may be newer than the first scene
-  return () => { model.off('msg:custom', onMessage); model.off('change:notice', showNote); unforward(); };
+  return () => { model.off('msg:custom', onMessage); model.off('change:notice', showNote); unforward(); nav(); };
+}
+
+// Zoom, pan and home, as Matplotlib's toolbar: a button chooses the mode; in "zoom" a rectangle
+// dragged over an axes zooms into it, in "pan" a drag moves the view; a double-click (or the
+// home button) gives the explorer's own limits back. The kernel sets the limits (so sliders keep
+// the zoom and an export shows it) and sends the new scene; this only draws the rectangle.
+function navigation(model, box, canvas, currentScene) {
+  const bar = document.createElement('div');
+  bar.className = 'crane-figure-tools';
+  bar.style.cssText = `font: 12px ${FONT}; line-height: 1.2; display: flex; gap: 4px; margin: 2px 0;`;
+  const rect = document.createElement('div');
+  rect.style.cssText = 'position: absolute; border: 1px dashed #333; background: rgba(60,120,200,0.12); display: none; pointer-events: none;';
+  box.appendChild(rect);
+  box.appendChild(bar);
+  let mode = '';
+  const buttons = {};
+  const setMode = m => {
+    mode = mode === m ? '' : m;
+    box.dataset.mode = mode;
+    for (const [k, b] of Object.entries(buttons)) b.style.background = k === mode ? '#cde' : '#f4f4f4';
+    canvas.style.cursor = mode === 'zoom' ? 'crosshair' : mode === 'pan' ? 'move' : '';
+  };
+  const button = (key, text, title, onClick) => {
+    const b = document.createElement('button');
+    b.type = 'button'; b.textContent = text; b.title = title; b.dataset.tool = key;
+    b.style.cssText = 'font: inherit; padding: 1px 8px; border: 1px solid #bbb; border-radius: 3px; background: #f4f4f4; cursor: pointer;';
+    b.addEventListener('click', onClick);
+    bar.appendChild(b);
+    buttons[key] = b;
+  };
+  button('zoom', '\u2922 zoom', 'Zoom: drag a rectangle over a plot', () => setMode('zoom'));
+  button('pan', '\u2725 pan', 'Pan: drag a plot', () => setMode('pan'));
+  button('home', '\u2302 home', 'Home: the explorer\'s own view of every plot (or double-click a plot)',
+         () => model.send({kind: 'home', axes: -1}));
+  delete buttons.home;
+  const at = (x, y) => {
+    const axes = (currentScene() || {}).axes || [];
+    for (let k = axes.length - 1; k >= 0; k--) {
+      const a = axes[k];
+      if (a && x >= a[0] && x <= a[0] + a[2] && y >= a[1] && y <= a[1] + a[3]) return k;
+    }
+    return -1;
+  };
+  const point = e => { const r = canvas.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
+  let drag = null;
+  const down = e => {
+    if (!mode || e.button !== 0) return;
+    const [x, y] = point(e), k = at(x, y);
+    if (k < 0) return;
+    drag = {k, x, y, lastX: x, lastY: y, sent: 0};
+    canvas.setPointerCapture && canvas.setPointerCapture(e.pointerId);
+    e.preventDefault();
+  };
+  const move = e => {
+    if (!drag) return;
+    const [x, y] = point(e);
+    if (mode === 'zoom') {
+      const a = currentScene().axes[drag.k];
+      const cx = Math.min(Math.max(x, a[0]), a[0] + a[2]), cy = Math.min(Math.max(y, a[1]), a[1] + a[3]);
+      Object.assign(rect.style, {display: 'block', left: `${Math.min(drag.x, cx)}px`, top: `${Math.min(drag.y, cy)}px`,
+                                 width: `${Math.abs(cx - drag.x)}px`, height: `${Math.abs(cy - drag.y)}px`});
+      drag.cx = cx; drag.cy = cy;
+    } else if (performance.now() - drag.sent > 40) {  // the view follows the hand, a message a frame or two
+      model.send({kind: 'pan', axes: drag.k, by: [x - drag.lastX, y - drag.lastY]});
+      drag.lastX = x; drag.lastY = y; drag.sent = performance.now();
+    }
+  };
+  const up = e => {
+    if (!drag) return;
+    const [x, y] = point(e);
+    if (mode === 'zoom') {
+      rect.style.display = 'none';
+      const cx = drag.cx === undefined ? x : drag.cx, cy = drag.cy === undefined ? y : drag.cy;
+      model.send({kind: 'zoom', axes: drag.k, box: [drag.x, drag.y, cx, cy]});
+    } else if (x !== drag.lastX || y !== drag.lastY) {
+      model.send({kind: 'pan', axes: drag.k, by: [x - drag.lastX, y - drag.lastY]});
+    }
+    drag = null;
+  };
+  const dbl = e => {
+    const [x, y] = point(e), k = at(x, y);
+    model.send({kind: 'home', axes: k});
+  };
+  canvas.addEventListener('pointerdown', down);
+  canvas.addEventListener('pointermove', move);
+  canvas.addEventListener('pointerup', up);
+  canvas.addEventListener('dblclick', dbl);
+  return () => {
+    canvas.removeEventListener('pointerdown', down);
+    canvas.removeEventListener('pointermove', move);
+    canvas.removeEventListener('pointerup', up);
+    canvas.removeEventListener('dblclick', dbl);
+  };
 }
 
 // The sliders that drive this figure: their values go to the kernel as the hand moves them.

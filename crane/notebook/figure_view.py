@@ -13,8 +13,8 @@ widget, nothing is fetched.
 The messages, kernel to browser (custom widget messages; arrays as binary
 buffers, an item's ``"xy"`` or ``"rgba"`` then holds ``{"$buffer": k}``):
 
-- ``{"kind": "full", "frame", "width", "height", "items", "kernel_ms", "values"}``: the whole scene;
-- ``{"kind": "patch", "frame", "base", "n", "index", "items", "kernel_ms", "values"}``:
+- ``{"kind": "full", "frame", "width", "height", "items", "kernel_ms", "values", "axes"}``: the whole scene;
+- ``{"kind": "patch", "frame", "base", "n", "index", "items", "kernel_ms", "values", "axes"}``:
   ``items[j]`` replaces item ``index[j]`` of the scene of frame ``base``,
   which has ``n`` items.
 
@@ -23,7 +23,15 @@ writes them into ``data-values``).
 
 Browser to kernel: ``{"kind": "resend"}`` when a view starts or missed a frame;
 the kernel answers with a full scene. ``{"kind": "input", "index", "value"}``: a slider
-of ``inputs`` moved (sent at once, as the hand moves it).
+of ``inputs`` moved (sent at once, as the hand moves it). Zoom and pan, as Matplotlib's
+toolbar does them (the view's buttons, a rectangle dragged, a drag to pan, a double-click
+for home): ``{"kind": "zoom", "axes", "box": [x0, y0, x1, y1]}`` (a rectangle in the scene's
+pixels), ``{"kind": "pan", "axes", "by": [dx, dy]}`` (pixels), ``{"kind": "home", "axes"}``
+(``axes``: an index into the figure's axes, or -1 for all of them with ``home``).
+
+A zoomed axes keeps its limits while the sliders move: the explorer's update sets the limits
+it wants, and :meth:`FigureView.show` puts the zoomed ones back before the scene is made (and
+keeps the explorer's, for home). The limits are the figure's own, so an export shows the zoom.
 
 What comes from the browser is not trusted (a page's script, a stale view, a hand-made
 message may send anything): a message is used only when it is one of these two, with an
@@ -95,6 +103,8 @@ class FigureView(anywidget.AnyWidget):
     def __init__(self, fig, send=True, **kwargs):
         super().__init__(**kwargs)
         self.fig = fig
+        self.zoomed = {}  # axes index -> (xlim, ylim) the student chose
+        self._home = {}   # axes index -> (xlim, ylim) the explorer set last
         self.scene, self.frame, self.kernel_ms, self.patched = None, 0, 0.0, 0
         self.values = []  # the inputs' values of the last scene sent
         self.on_input = None  # called with (index, value) of a slider value the view sent, both checked
@@ -113,6 +123,7 @@ class FigureView(anywidget.AnyWidget):
         until the figure shows the sliders as they read, a state, not an event.
         """
         start = time.perf_counter() if since is None else since
+        self._apply_zoom()
         old, scene = self.scene, figure_scene(self.fig, self._cache)
         self.scene, self.kernel_ms = scene, 1e3 * (time.perf_counter() - start)
         notice = scene_notice(scene)
@@ -131,7 +142,8 @@ class FigureView(anywidget.AnyWidget):
             items, buffers = pack([scene["items"][k] for k in index])
             self.patched = len(index)
             self.send({"kind": "patch", "frame": self.frame, "base": self.frame - 1, "n": len(scene["items"]),
-                       "index": index, "items": items, "kernel_ms": self.kernel_ms, "values": self.values}, buffers)
+                       "index": index, "items": items, "kernel_ms": self.kernel_ms, "values": self.values,
+                       "axes": scene["axes"]}, buffers)
         return scene
 
     def _send_full(self):
@@ -139,7 +151,7 @@ class FigureView(anywidget.AnyWidget):
         self.patched = len(items)
         self.send({"kind": "full", "frame": self.frame, "width": self.scene["width"],
                    "height": self.scene["height"], "items": items, "kernel_ms": self.kernel_ms,
-                   "values": self.values}, buffers)
+                   "values": self.values, "axes": self.scene["axes"]}, buffers)
 
     def _on_view_msg(self, _widget, content, _buffers):
         """A message from the browser: used when it is well formed, else ignored and counted."""
@@ -159,6 +171,8 @@ class FigureView(anywidget.AnyWidget):
             if self.scene is not None:
                 self._send_full()
             return None
+        if kind in ("zoom", "pan", "home"):
+            return self._navigate(kind, content)
         if kind != "input":
             return "unknown kind"
         index, value = content.get("index"), content.get("value")
@@ -170,6 +184,85 @@ class FigureView(anywidget.AnyWidget):
         if self.on_input is not None:
             self.on_input(index, value)
         return None
+
+
+    # -- zoom and pan ---------------------------------------------------------------------------
+    def own_limits(self):
+        """Give the zoomed axes the explorer's own limits again, before its update: an update that
+        reads the limits (a y range that only grows) then reads its own, not the zoom; the next
+        :meth:`show` puts the zoom back."""
+        for k in self.zoomed:
+            if k in self._home:
+                xlim, ylim = self._home[k]
+                self.fig.axes[k].set_xlim(xlim)
+                self.fig.axes[k].set_ylim(ylim)
+
+    def _apply_zoom(self):
+        """Put the student's limits back on the zoomed axes, keeping the explorer's for home."""
+        for k, (xlim, ylim) in self.zoomed.items():
+            ax = self.fig.axes[k]
+            own = (tuple(ax.get_xlim()), tuple(ax.get_ylim()))
+            if own != (xlim, ylim):
+                self._home[k] = own
+            ax.set_xlim(xlim)
+            ax.set_ylim(ylim)
+
+    def _twins(self, k):
+        """The axes sharing the place of axes ``k`` (a twinx's two y scales): zoomed together."""
+        box = self.fig.axes[k].get_position().bounds
+        return [j for j, ax in enumerate(self.fig.axes) if ax.get_position().bounds == box
+                and ax.get_navigate() and ax.get_label() != "<colorbar>"]
+
+    def _navigate(self, kind, content):
+        """Zoom, pan or home from the view; returns why the message was ignored, or None."""
+        k = content.get("axes")
+        n = len(self.fig.axes)
+        if type(k) is not int or not (0 <= k < n or (kind == "home" and k == -1)):
+            return "bad axes"
+        if kind == "home":
+            for j in (list(self.zoomed) if k == -1 else self._twins(k)):
+                self.zoomed.pop(j, None)
+                xlim, ylim = self._home.pop(j, (None, None))
+                if xlim is not None:
+                    self.fig.axes[j].set_xlim(xlim)
+                    self.fig.axes[j].set_ylim(ylim)
+            self.show(values=self.values)
+            return None
+        if self.scene is None or self.scene["axes"][k] is None:
+            return "bad axes"
+        key, size = ("box", 4) if kind == "zoom" else ("by", 2)
+        raw = content.get(key)
+        numbers = [finite_number(v) for v in raw] if isinstance(raw, list) and len(raw) == size else None
+        if numbers is None or None in numbers:
+            return "bad value"
+        height = self.fig.bbox.height
+        for j in self._twins(k):
+            ax = self.fig.axes[j]
+            to_data = ax.transData.inverted()
+            if kind == "zoom":
+                x0, y0, x1, y1 = numbers
+                if abs(x1 - x0) < 3 or abs(y1 - y0) < 3:  # a click, not a rectangle
+                    return None
+                (a, b), (c, d) = to_data.transform([(x0, height - y0), (x1, height - y1)])
+                xlim, ylim = _ordered(ax.get_xlim(), a, c), _ordered(ax.get_ylim(), b, d)
+            else:
+                dx, dy = numbers
+                x0, y0, x1, y1 = ax.bbox.extents
+                (a, b), (c, d) = to_data.transform([(x0 - dx, y0 + dy), (x1 - dx, y1 + dy)])
+                xlim, ylim = _ordered(ax.get_xlim(), a, c), _ordered(ax.get_ylim(), b, d)
+            if not all(math.isfinite(v) for v in (*xlim, *ylim)) or xlim[0] == xlim[1] or ylim[0] == ylim[1]:
+                return "bad value"
+            if j not in self.zoomed:
+                self._home[j] = (tuple(ax.get_xlim()), tuple(ax.get_ylim()))
+            self.zoomed[j] = (xlim, ylim)
+        self.show(values=self.values)
+        return None
+
+
+def _ordered(current, a, b):
+    """(a, b) in the direction of the axis's ``current`` limits (an inverted axis stays inverted)."""
+    low, high = sorted((float(a), float(b)))
+    return (low, high) if current[0] <= current[1] else (high, low)
 
 
 def scene_notice(scene):

@@ -257,6 +257,7 @@ class LiveFigure:
         self._pending = False
         start = time.perf_counter()
         try:
+            self.view.own_limits()  # a zoomed plot: the update starts from the explorer's own limits
             self.update()
             self.redraw(since=start)
         except Exception as error:  # shown where the student looks, not lost in the kernel's log
