@@ -19,7 +19,7 @@ import numpy as np
 
 from crane.analysis.stress import SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER, stress
 from crane.numerics.solvers import default_t_end, solve
-from crane.params.parameters import SLIDERS, CraneParameters, Slider
+from crane.params.parameters import RANGES, SLIDERS, CraneParameters, Slider, crane_sliders
 
 #: RK4 comparison window [s]: short, so that a step of 0.1 ms stays under ~60 ms.
 RK4_WINDOW_S = 0.3
@@ -145,8 +145,28 @@ BRAKING_BOX = ("t_k", "rope_length", "load", "speed")
 #: only places the ground under the load.
 HEIGHT_SLIDER = Slider("H", "lifting height H", "m", 2.0, 15.0, 0.1, fmt=".1f")
 
-#: The slider grids :func:`ground_advice` rounds to: the five of ``varied()`` and H.
+#: The slider grids :func:`ground_advice` rounds to: the five of ``varied()`` and H (Table 1's;
+#: :func:`ground_sliders` gives them for any crane).
 GROUND_SLIDERS = {**SLIDERS, "H": HEIGHT_SLIDER}
+
+
+def ground_sliders(params=None):
+    """:data:`GROUND_SLIDERS` for a crane: the five of :func:`crane.params.parameters.crane_sliders`
+    and H by the same rule, :meth:`Slider.around` the value H starts at, the crane's
+    :func:`braking_height` (Table 1's 13.5 m the reference), from at least the longest rope up.
+    Table 1 (or None): :data:`GROUND_SLIDERS` itself.
+
+    Examples
+    --------
+    >>> ground_sliders(CraneParameters.from_table1()) == GROUND_SLIDERS
+    True
+    """
+    params = params or _table1()
+    sliders = crane_sliders(params)
+    low, high = RANGES["H"]
+    height = HEIGHT_SLIDER.around(braking_height(params), braking_height(_table1()),
+                                  max(low, sliders["rope_length"].max), high)
+    return {**sliders, "H": height}
 
 
 def ground_clearance(result):
@@ -303,9 +323,10 @@ def lifting_clearance(result, specs=None):
 
 @lru_cache(maxsize=None)
 def _braking_height(params, dt):
-    specs = [SLIDERS[name] for name in BRAKING_BOX]
+    sliders = crane_sliders(params)
+    specs = [sliders[name] for name in BRAKING_BOX]
     # H only shifts y2 (H - y2,min does not depend on it): any H that takes the longest rope will do
-    params = params.with_values(H=max(params.H, SLIDERS["rope_length"].max))
+    params = params.with_values(H=max(params.H, sliders["rope_length"].max))
     needed = 0.0
     for corner in itertools.product(*[(spec.min, spec.max) for spec in specs]):
         p = params.varied(**dict(zip(BRAKING_BOX, corner)))
@@ -317,8 +338,8 @@ def _braking_height(params, dt):
 def braking_height(params=None, dt=1e-3):
     """The braking explorer's default lifting height H [m]: room for every slider setting.
 
-    The lowest load height over the 16 extremes of the sliders t_k, rope
-    length, load and speed (the load sinks furthest with the longest t_k,
+    The lowest load height over the 16 extremes of the crane's sliders t_k, rope
+    length, load and speed (:func:`ground_sliders`) (the load sinks furthest with the longest t_k,
     the highest speed and, as m3 > J_k, the lightest load), turned into the
     H that keeps every one of those runs above the ground
     (:func:`ground_clearance`), rounded up to :data:`HEIGHT_ROUNDING_M`,

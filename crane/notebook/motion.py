@@ -42,7 +42,7 @@ from crane.params.errors import CraneInputError, check_in_range
 from crane.params.parameters import CraneParameters
 from crane.params.units import KN, MM, MPA
 from crane.physics.model import CraneModel, check_choice, drum_stop_estimate
-from crane.notebook.widgets import SLIDERS, LiveFigure, make_slider, readout_table
+from crane.notebook.widgets import LiveFigure, make_slider, readout_table, slider_specs
 
 #: The paper's model and the extension, as shown on the toggle.
 VARIANT_LABELS = {
@@ -61,7 +61,8 @@ class MotionExplorer(LiveFigure):
     ----------
     params : CraneParameters, optional
         Reference set (default Table 1); the sliders vary it with
-        :meth:`CraneParameters.varied`.
+        :meth:`CraneParameters.varied`. Their ranges follow it
+        (:func:`crane.notebook.widgets.slider_specs`, ``specs``): they start at its values.
     variant : {"paper", "rope-loaded"}
     method : {"exact", "rk4", "scipy"}
     dt : float
@@ -79,12 +80,15 @@ class MotionExplorer(LiveFigure):
         import ipywidgets as W
 
         self.base = params or CraneParameters.from_table1()
+        self.is_table1 = self.base == CraneParameters.from_table1()
+        self.specs = slider_specs(self.base)
         self.method, self.dt = method, dt
         unknown = set(values) - set(self.slider_names)
         if unknown:
             raise CraneInputError(f"unknown slider {sorted(unknown)[0]!r}; valid: {', '.join(self.slider_names)}")
         defaults = self.default_values()
-        sliders = {name: make_slider(name, values.get(name, defaults[name])) for name in self.slider_names}
+        sliders = {name: make_slider(name, values.get(name, defaults[name]), spec=self.specs[name])
+                   for name in self.slider_names}
         self.variant = W.ToggleButtons(
             options=[(text, key) for key, text in VARIANT_LABELS.items()],
             value=check_choice("variant", variant, tuple(VARIANT_LABELS)),
@@ -137,7 +141,8 @@ class MotionExplorer(LiveFigure):
         self.ax_drum = fig.add_subplot(grid[1, 2])
         self.ax_q3 = self.ax_drum.twinx()
         ref = screen(self.reference)
-        grey = dict(color="0.65", lw=1.2, label="Table 1, paper's model")
+        grey = dict(color="0.65", lw=1.2, label="Table 1, paper's model" if self.is_table1
+                    else "the crane's values, paper's model")
         for ax in (self.ax_q1, self.ax_zoom):
             ax.plot(ref["t"], ref["q1"], **grey)
         (self.q1_line,) = self.ax_q1.plot([], [], color="C0", lw=1.8, label="$q_1(t)$")
@@ -221,15 +226,18 @@ class MotionExplorer(LiveFigure):
         s = result.summary
         sigma = girder_stress(s.q1_max_m)
         q1_ref = lifting_reference_peak() * MM
+        stress = ("girder stress σ at the peak",
+                  f"{sigma * MPA:.2f} MPa <small>(scale calibrated: the paper's σ<sub>u</sub> = 80.64 MPa "
+                  f"at the Table-1 lifting peak {q1_ref:.3f} mm; measured from the girder deflected "
+                  f"by its own weight)</small>") if self.is_table1 else (
+                  "girder stress σ at the peak", "<small>not shown: the workbook's stress scale is calibrated "
+                  "on Table 1's girder, not this crane's (notebook 10 gives its static stress)</small>")
         return [
             ("peak girder deflection q<sub>1,max</sub>", f"{s.q1_max_m * MM:.3f} mm at t = {s.t_q1_max_s:.3f} s"),
             ("static deflection q<sub>1st</sub> = m<sub>2</sub>g/c<sub>1</sub>", f"{s.q1_static_m * MM:.3f} mm"),
             ("girder dynamic factor ψ = q<sub>1,max</sub>/q<sub>1st</sub>", f"{s.psi_girder:.3f}"),
             ("rope factor S<sub>max</sub>/(m<sub>2</sub>g)", f"{s.psi_rope:.3f}"),
-            ("girder stress σ at the peak",
-             f"{sigma * MPA:.2f} MPa <small>(scale calibrated: the paper's σ<sub>u</sub> = 80.64 MPa "
-             f"at the Table-1 lifting peak {q1_ref:.3f} mm; measured from the girder deflected "
-             f"by its own weight)</small>"),
+            stress,
             ("rope stiffness c<sub>ue</sub> = E<sub>u</sub>A<sub>u</sub>/l (eq. 3)",
              f"{result.params.c_ue * 1e-5:.3f} kN/cm"),
         ]
@@ -286,7 +294,7 @@ class LiftingExplorer(MotionExplorer):
 
     def floor_text(self, result):
         """Readout of the load's height above the floor at the start (HTML), in red if it does not hang free."""
-        c = lifting_clearance(result)
+        c = lifting_clearance(result, self.specs)
         text = (f"{c['start_m']:.3f} m <small>(y<sub>2</sub>(0) = H − l − f<sub>st</sub> − q<sub>1st</sub>, "
                 f"H = {result.params.H:g} m)</small>")
         if c["hangs"]:
@@ -354,13 +362,13 @@ class BrakingExplorer(MotionExplorer):
 
     def __init__(self, params=None, **kwargs):
         if kwargs.get("H") is not None:
-            spec = SLIDERS["H"]
+            spec = slider_specs(params)["H"]
             kwargs["H"] = check_in_range("H (lifting height)", kwargs["H"], spec.unit, spec.min, spec.max)
         super().__init__(params, **kwargs)
 
     def default_values(self):
         """Slider values of the reference set; H from :func:`braking_height` (at most the slider's 15 m)."""
-        return {**super().default_values(), "H": min(braking_height(self.base), SLIDERS["H"].max)}
+        return {**super().default_values(), "H": min(braking_height(self.base), self.specs["H"].max)}
 
     def params(self):
         """The sliders' parameter set: ``varied`` for t_k, rope, load, speed; H as set."""
@@ -373,12 +381,12 @@ class BrakingExplorer(MotionExplorer):
         c = ground_clearance(result)
         text = (f"{c['lowest_m']:.3f} m <small>(the load starts at {c['start_m']:.3f} m and sinks "
                 f"{c['sink_m']:.3f} m; H = {result.params.H:.1f} m)</small>")
-        advice = ground_advice(result)
+        advice = ground_advice(result, self.specs)
         if not advice:
             return text
         changes = []
         for name, value in advice:
-            spec = SLIDERS[name]
+            spec = self.specs[name]
             shown = f"{value:{spec.fmt}} {spec.unit}"
             if name == "H":
                 beyond = f" (beyond this slider's {spec.max:g} m)" if value > spec.max else ""
@@ -476,8 +484,8 @@ class BrakingExplorer(MotionExplorer):
             ("lifting peak, same load, speed, rope (T = "
              f"{self.base.T:g} s)", f"{cmp['q1_max_lifting_m'] * MM:.3f} mm"),
             ("ratio of peaks lifting/braking", f"{cmp['ratio_model']:.3f} "
-             f"<small>(paper σ<sub>u</sub>/σ<sub>k</sub> = 80.64/60.48 = "
-             f"{SIGMA_LIFTING_PAPER / SIGMA_BRAKING_PAPER:.3f})</small>"),
+             + (f"<small>(paper σ<sub>u</sub>/σ<sub>k</sub> = 80.64/60.48 = "
+                f"{SIGMA_LIFTING_PAPER / SIGMA_BRAKING_PAPER:.3f})</small>" if self.is_table1 else "")),
             ("model", VARIANT_LABELS[self.variant.value]),
         ]
         return rows

@@ -14,7 +14,7 @@ import time
 import ipywidgets as W
 import numpy as np
 
-from crane.analysis.motion import GROUND_SLIDERS
+from crane.analysis.motion import GROUND_SLIDERS, ground_sliders
 from crane.figures.exports import export_figure, parameter_stem
 from crane.figures.plotting import lecture_text
 from crane.notebook.figure_view import FigureView
@@ -33,13 +33,28 @@ class SliderSpec:
     fmt: str = ".2f"
 
 
+def _spec(slider):
+    """The SliderSpec of a :class:`crane.params.parameters.Slider` (screen unit = SI unit)."""
+    return SliderSpec(slider.label, slider.unit, slider.min, slider.max, slider.step, fmt=slider.fmt)
+
+
 #: The workbook's sliders: the five of the slider rules (:data:`crane.params.parameters.SLIDERS`,
 #: ranges valid for every combination), the braking explorer's floor H
 #: (:data:`crane.analysis.motion.GROUND_SLIDERS`) and the RK4 step.
 SLIDERS = {
-    **{name: SliderSpec(s.label, s.unit, s.min, s.max, s.step, fmt=s.fmt) for name, s in GROUND_SLIDERS.items()},
+    **{name: _spec(s) for name, s in GROUND_SLIDERS.items()},
     "dt": SliderSpec("RK4 step h", "ms", 0.1, 20.0, 0.1, to_si=1e-3, fmt=".1f"),
 }
+
+
+def slider_specs(params=None):
+    """:data:`SLIDERS` for a crane: the ranges follow its values (:func:`crane.analysis.motion.ground_sliders`,
+    the one rule :meth:`crane.params.parameters.Slider.around`), so that an explorer given a preset
+    or a crane file starts at its values, with room on both sides. Table 1 (or None): :data:`SLIDERS`.
+    """
+    if params is None:
+        return SLIDERS
+    return {**SLIDERS, **{name: _spec(s) for name, s in ground_sliders(params).items()}}
 
 
 def make_slider(name, value, spec=None, **overrides):

@@ -149,8 +149,69 @@ class Slider:
     step: float
     fmt: str = ".2f"
 
+    def around(self, value, reference, low=-math.inf, high=math.inf):
+        """This slider for a crane whose value is ``value``; the slider was made for ``reference``.
 
-#: The workbook's sliders (SI): name -> the field it sets, label, unit and range.
+        The one rule by which the workbook's sliders follow a crane (:func:`crane_sliders`): the
+        range is scaled by ``value/reference`` (Table 1's load slider 25-1000 kg around 250 kg
+        becomes 2-80 t around a 20 t load), the step likewise and rounded to 1, 2, 2.5 or 5
+        × 10^k (:func:`nice_step`), the ends moved inward onto the grid value ± k·step, so that
+        the slider starts exactly at ``value`` (a browser puts a slider on min + k·step), and
+        kept within [low, high] (:data:`RANGES`). With ``value == reference`` the slider
+        returns unchanged.
+
+        Examples
+        --------
+        >>> s = SLIDERS["load"].around(20000.0, 250.0, *RANGES["m2"])
+        >>> s.min, s.max, s.step
+        (2000.0, 80000.0, 2000.0)
+        >>> SLIDERS["load"].around(250.0, 250.0) == SLIDERS["load"]
+        True
+        """
+        value, reference = float(value), float(reference)
+        if value == reference and low <= self.min and self.max <= high:
+            return self
+        scale = value / reference
+        step = nice_step(self.step * scale)
+        lowest, highest = max(self.min * scale, low), min(self.max * scale, high)
+        below = math.floor((value - lowest) / step + 1e-9) if value > lowest else 0
+        above = math.floor((highest - value) / step + 1e-9) if highest > value else 0
+        decimals = max(_decimals(self.fmt), _places(step), _places(value))
+        return replace(self, min=_round(value - below * step), max=_round(value + above * step), step=step,
+                       fmt=f".{decimals}f")
+
+
+def nice_step(step):
+    """``step`` rounded to the nearest (on a log scale) of 1, 2, 2.5, 5 × 10^k.
+
+    >>> nice_step(25.0), nice_step(0.07), nice_step(0.6)
+    (25.0, 0.05, 0.5)
+    """
+    k = math.floor(math.log10(step))
+    candidates = [m * 10.0 ** e for e in (k - 1, k, k + 1) for m in (1.0, 2.0, 2.5, 5.0)]
+    return _round(min(candidates, key=lambda c: abs(math.log(c / step))))
+
+
+def _round(x):
+    """``x`` to 12 significant digits (the grid's sums without their last-bit noise)."""
+    return float(f"{x:.12g}")
+
+
+def _places(x, most=4):
+    """Decimals that show ``x`` as it is (at most ``most``)."""
+    for places in range(most + 1):
+        if abs(round(x, places) - x) <= 1e-9 * max(1.0, abs(x)):
+            return places
+    return most
+
+
+def _decimals(fmt):
+    """The decimals of a format such as ``.2f``."""
+    return int(fmt.strip(".f") or 0)
+
+
+#: The workbook's sliders (SI): name -> the field it sets, label, unit and range. Made for
+#: Table 1's crane; :func:`crane_sliders` gives them for any other.
 SLIDERS = {
     "T": Slider("T", "acceleration time T", "s", 0.1, 5.0, 0.05),
     "t_k": Slider("t_k", "braking time t_k", "s", 0.2, 5.0, 0.05),
@@ -158,6 +219,41 @@ SLIDERS = {
     "load": Slider("m2", "load m2", "kg", 25.0, 1000.0, 25.0, fmt=".0f"),
     "speed": Slider("v_diz", "hoisting speed v", "m/s", 0.02, 0.5, 0.01),
 }
+
+
+def crane_sliders(params):
+    """The five sliders of :data:`SLIDERS` for a crane: :meth:`Slider.around` its values.
+
+    Each slider is scaled by the crane's value over Table 1's (the reference of
+    :data:`SLIDERS`) and kept within :data:`RANGES`, the rope no longer than the crane's lifting
+    height H. Table 1 gets :data:`SLIDERS` themselves; any other crane (a preset, a crane file)
+    sliders that start at its values, with the room on both sides that Table 1's sliders leave
+    around Table 1's values (the rope's upper end: at most H).
+
+    Parameters
+    ----------
+    params : CraneParameters or None
+        None: Table 1.
+
+    Returns
+    -------
+    dict
+        Slider name -> :class:`Slider` (SI units).
+
+    Examples
+    --------
+    >>> crane_sliders(CraneParameters.from_table1()) == SLIDERS
+    True
+    """
+    ref = _table1_parameters()
+    params = params or ref
+    out = {}
+    for name, slider in SLIDERS.items():
+        low, high = RANGES[slider.field]
+        if name == "rope_length":
+            high = min(high, params.H)
+        out[name] = slider.around(getattr(params, slider.field), getattr(ref, slider.field), low, high)
+    return out
 
 
 def vary(params, **sliders):
@@ -397,6 +493,16 @@ class CraneParameters:
             "Q": self.Q, "f_st": self.f_st, "q1_static": self.q1_static,
             "rope_EA": self.rope_EA, "J_d": self.drive_inertia, "J_k": self.brake_inertia,
         }
+
+
+_TABLE1 = []
+
+
+def _table1_parameters():
+    """Table 1's set, read once (the reference of :data:`SLIDERS`)."""
+    if not _TABLE1:
+        _TABLE1.append(CraneParameters.from_table1())
+    return _TABLE1[0]
 
 
 def units_of(name):

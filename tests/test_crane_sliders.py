@@ -1,0 +1,136 @@
+"""The explorers' sliders follow the chosen crane (issue 19, item 5).
+
+One rule (:meth:`crane.params.parameters.Slider.around`): Table 1's ranges scaled by the crane's
+value over Table 1's, the step rounded to 1, 2, 2.5 or 5 x 10^k, the ends on the grid through the
+crane's value, within RANGES. Each explorer built on each preset starts at the preset's values,
+its sliders contain them with room on both sides, and a slider moved to its extremes gives a
+finite result or one clear error line.
+"""
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+from crane.analysis.crane_design import preset_design
+from crane.analysis.motion import GROUND_SLIDERS, braking_height, ground_sliders
+from crane.params.crane_file import preset_names
+from crane.params.errors import CraneInputError
+from crane.params.parameters import RANGES, SLIDERS, CraneParameters, Slider, crane_sliders, nice_step
+
+PRESETS = preset_names()
+OTHERS = [name for name in PRESETS if name != "table1"]
+P0 = CraneParameters.from_table1()
+#: Slider name -> how a crane's value is read from its parameter set.
+FIELD = {name: s.field for name, s in SLIDERS.items()}
+
+
+def _params(name):
+    return preset_design(name).params
+
+
+def _on_grid(value, spec):
+    k = (value - spec.min) / spec.step
+    return abs(k - round(k)) < 1e-6
+
+
+def test_table1_keeps_its_sliders():
+    assert crane_sliders(P0) == SLIDERS
+    assert crane_sliders(None) == SLIDERS
+    assert ground_sliders(P0) == GROUND_SLIDERS
+    from crane.notebook.widgets import SLIDERS as SPECS, slider_specs
+
+    assert slider_specs(P0) == SPECS and slider_specs(None) is SPECS
+
+
+@pytest.mark.parametrize("step, nice", [(0.05, 0.05), (25.0, 25.0), (0.0667, 0.05), (0.0714, 0.1), (0.07, 0.05),
+                                        (0.3, 0.25), (0.45, 0.5), (2000.0, 2000.0), (6.9, 5.0), (7.2, 10.0)])
+def test_nice_step(step, nice):
+    assert nice_step(step) == pytest.approx(nice)
+
+
+def test_around_scales_and_starts_on_the_grid():
+    s = Slider("m2", "load m2", "kg", 25.0, 1000.0, 25.0, fmt=".0f").around(20000.0, 250.0, *RANGES["m2"])
+    assert (s.min, s.max, s.step) == (2000.0, 80000.0, 2000.0)
+    # a value off the reference's grid: the grid goes through it
+    s = SLIDERS["speed"].around(0.133, 0.14, *RANGES["v_diz"])
+    assert s.min <= 0.133 <= s.max and _on_grid(0.133, s) and s.fmt == ".3f"
+    # RANGES and the caller's bounds hold: a huge load stops at 1e6 kg, on the grid
+    s = SLIDERS["load"].around(400_000.0, 250.0, *RANGES["m2"])
+    assert s.max <= RANGES["m2"][1] and _on_grid(s.max, s) and s.min < 400_000.0 < s.max
+
+
+@pytest.mark.parametrize("name", PRESETS)
+def test_sliders_contain_the_crane_with_room(name):
+    p = _params(name)
+    sliders = ground_sliders(p)
+    values = {n: getattr(p, FIELD[n]) for n in SLIDERS} | {"H": braking_height(p)}
+    for n, s in sliders.items():
+        v = values[n]
+        assert s.min < v <= s.max, (n, v, s)
+        assert _on_grid(v, s), (n, v, s)
+        assert RANGES[s.field][0] <= s.min and s.max <= RANGES[s.field][1]
+        assert s.step > 0 and (s.max - s.min) / s.step <= 2000
+        if n == "rope_length":
+            assert s.max <= p.H
+        elif n == "H":
+            assert s.min >= sliders["rope_length"].max
+        else:   # room on both sides: at least Table 1's share below and above, less one step
+            ref = SLIDERS[n]
+            v0 = getattr(P0, FIELD[n])
+            assert s.min <= v * ref.min / v0 + s.step and s.max >= v * ref.max / v0 - s.step, (n, s)
+
+
+@pytest.mark.parametrize("name", OTHERS)
+def test_other_cranes_are_not_clipped_to_table1(name):
+    """Every preset's load and rope are outside Table 1's sliders: the rule is what lets them in."""
+    p = _params(name)
+    assert p.m2 > SLIDERS["load"].max and p.l > SLIDERS["rope_length"].max
+
+
+def _explorers(p):
+    from crane.notebook.motion import BrakingExplorer, LiftingExplorer
+
+    return LiftingExplorer(p), BrakingExplorer(p)
+
+
+@pytest.mark.parametrize("name", PRESETS)
+def test_motion_explorers_start_at_the_crane(name):
+    p = _params(name)
+    for explorer in _explorers(p):
+        for n, slider in explorer.sliders.items():
+            spec = explorer.specs[n]
+            assert (slider.min, slider.max, slider.step) == (spec.min, spec.max, spec.step)
+            if n == "H":
+                assert slider.value == braking_height(p)
+            else:
+                assert slider.value == getattr(p, FIELD[n]), (n, slider.value)
+        if explorer.case == "lifting":   # at its values the explorer's set is the crane's own
+            assert explorer.params() == p
+        else:
+            assert explorer.params() == p.with_values(H=braking_height(p))
+        assert explorer.result.summary.q1_max_m == pytest.approx(
+            __import__("crane").solve(explorer.params(), explorer.case).summary.q1_max_m, rel=1e-9)
+        if name != "table1":
+            assert "80.64" not in explorer.readout.value and "MPa" not in explorer.readout.value
+
+
+@pytest.mark.parametrize("name", PRESETS)
+def test_motion_explorers_at_the_extremes(name):
+    """Every corner of the sliders: finite numbers on the figure, or one line in red, never a traceback."""
+    p = _params(name)
+    for explorer in _explorers(p):
+        names = [n for n in explorer.slider_names]
+        for corner in itertools.product(*[(explorer.sliders[n].min, explorer.sliders[n].max) for n in names]):
+            try:
+                q = explorer.base.varied(**{n: v for n, v in zip(names, corner) if n != "H"})
+            except CraneInputError as error:   # the rules refuse it: the explorer says so in one line
+                explorer.set(**dict(zip(names, corner)))
+                assert "could not update" in explorer.readout.value and "\n" not in str(error)
+                continue
+            explorer.set(**dict(zip(names, corner)))
+            y = np.asarray(explorer.q1_line.get_ydata())
+            assert y.size and np.all(np.isfinite(y)), (name, explorer.case, corner)
+            s = explorer.result.summary
+            assert math.isfinite(s.psi_girder) and s.psi_girder > 0.5 and abs(s.q1_max_m) < 1.0, (name, corner, s)
+            assert "could not update" not in explorer.readout.value
