@@ -51,6 +51,22 @@ def table1_crane(params):
                  "EI = c1 L³/48 = 4.92e6 N m², μ = m1/(0.493 L) = 30.4 kg/m, m_kol = 0")
 
 
+def chosen_crane(design):
+    """The crane of notebook 09 for a :class:`~crane.analysis.crane_design.Design` (``load_design``).
+
+    Table 1: :func:`table1_crane`. Any other crane: its three-mass parameters and its own beam
+    (:func:`crane.analysis.crane_design.beam_inputs`: span, EI of the girders together, μ, trolley
+    mass), the run 1.25 periods of the girder's first mode long, as Table 1's 50 ms are of its 40 ms.
+    """
+    if design.spec is None:
+        return table1_crane(design.params)
+    girder = BeamGirder(**design.beam)
+    window = 1.25 / float(girder.girder_frequencies_hz()[0])
+    return Crane(design.name, design.params, girder, window,
+                 f"L = {girder.span:g} m, EI = {girder.EI:.3g} N m², μ = {girder.mu:.1f} kg/m, "
+                 f"trolley {girder.trolley_mass:g} kg (its crane file)")
+
+
 def long_span_crane(params):
     """Table 1's hoist on a long span: an IPE 330 (I_y = 11770 cm⁴, 49.1 kg/m; EN 10365) over 20 m.
 

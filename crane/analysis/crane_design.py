@@ -31,7 +31,7 @@ import math
 
 from crane.analysis.forces import brake_force_for_stop, drive_force_for_speed
 from crane.analysis.structure import SPAN_ASSUMED
-from crane.params.crane_file import TABLE1_PRESET, load_preset
+from crane.params.crane_file import TABLE1_PRESET, load_preset, preset_names, read_crane_file
 from crane.params.errors import CraneInputError
 from crane.params.parameters import CraneParameters
 from crane.params.table1 import load_table1
@@ -315,3 +315,34 @@ def table1_design():
 def preset_design(name):
     """The :class:`Design` of a preset by its one-word name (``table1``, ``workshop-5t``, ...)."""
     return table1_design() if name == TABLE1_PRESET else derive(load_preset(name))
+
+
+def load_design(crane):
+    """The :class:`Design` of a crane named as notebooks 06-09 name it: a preset or a crane file.
+
+    Parameters
+    ----------
+    crane : str, Path or Design
+        A preset's one-word name (``table1``, ``heavy-20t``, ...: :func:`preset_names`) or the path
+        of a crane file (TOML); a Design is returned as it is.
+
+    Raises
+    ------
+    CraneInputError
+        Neither a preset nor a readable crane file (one line naming both), or a crane file the
+        reader refuses (its one line).
+
+    Examples
+    --------
+    >>> load_design("table1").params == CraneParameters.from_table1()
+    True
+    """
+    if isinstance(crane, Design):
+        return crane
+    name = str(crane)
+    if name in preset_names():
+        return preset_design(name)
+    if not name.lower().endswith(".toml"):
+        raise CraneInputError(f"crane {name!r} is neither a preset ({', '.join(preset_names())}) "
+                              "nor a crane file (a path ending in .toml)")
+    return derive(read_crane_file(name))

@@ -21,7 +21,7 @@ with these functions in ``tests/test_factor.py``. The standards'
 coefficients are secondary transcriptions of the standards
 (:mod:`crane.analysis.standards`), not the standard texts.
 """
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 import math
 
 import numpy as np
@@ -34,7 +34,7 @@ from crane.analysis.stress import (DYNAMIC_COEFFICIENT_PAPER, SIGMA_BRAKING_PAPE
 from crane.numerics.solvers import solve
 from crane.numerics.sweeps import sweep
 from crane.params.errors import CraneInputError
-from crane.params.parameters import CraneParameters
+from crane.params.parameters import SLIDERS, CraneParameters, crane_sliders
 from crane.params.units import MM, MPA
 from crane.physics.formulas import damping_ratio
 from crane.physics.liftoff import rope_factor_rigid_girder
@@ -624,6 +624,20 @@ class MapSpec:
         """The grid values of both axes (n points each)."""
         return (np.linspace(self.x[1], self.x[2], n), np.linspace(self.y[1], self.y[2], n))
 
+    def around(self, params):
+        """This map for a crane: each axis by the sliders' one rule (:meth:`Slider.around`), scaled
+        by the crane's value over Table 1's, within the crane's sliders (:func:`crane_sliders`).
+        Table 1: the map unchanged."""
+        ref, sliders = CraneParameters.from_table1(), crane_sliders(params)
+
+        def axis(name, low, high):
+            field = SLIDERS[name].field
+            s = replace(SLIDERS[name], min=low, max=high).around(getattr(params, field), getattr(ref, field),
+                                                                 sliders[name].min, sliders[name].max)
+            return (name, s.min, s.max)
+
+        return replace(self, x=axis(*self.x), y=axis(*self.y))
+
 
 #: The sweep maps (notebook 08's third figure, one at a time): key -> MapSpec.
 MAPS = {
@@ -647,7 +661,7 @@ def factor_map(params, key, n=MAP_POINTS):
     """
     if key not in MAPS:
         raise CraneInputError(f"unknown map {key!r}; valid: {', '.join(MAPS)}")
-    spec = MAPS[key]
+    spec = MAPS[key].around(params)   # the crane's ranges (Table 1: MAPS[key] itself)
     xs, ys = spec.axes(n)
     s = sweep(params, spec.case, variant=spec.variant, drive=spec.drive, **{spec.x[0]: xs, spec.y[0]: ys})
     return spec, s

@@ -101,6 +101,13 @@ def build_parser():
     f.add_argument("--format", default="png,pdf,svg", metavar="LIST", help="comma-separated: png, pdf, svg")
     f.add_argument("--force", action="store_true", help="overwrite existing files")
 
+    n = sub.add_parser("notebooks", help="run notebooks 06-09 on a chosen crane into copies (the course's stay as they are)",
+                       description="Execute notebooks 06-09 with CRANE set to a preset or a crane file, into copies "
+                                   "in their own folder; each copy says on top which crane it runs on.")
+    n.add_argument("crane", metavar="CRANE", help="a preset (python -m crane assess --list) or a crane file (.toml)")
+    n.add_argument("--out", default=None, metavar="DIR", help="output folder (default crane-runs/CRANE)")
+    n.add_argument("--only", default=None, metavar="LIST", help="comma-separated numbers, e.g. 06,08 (default: 06-09)")
+
     cli_standards.add_parser(sub)
     cli_assess.add_parser(sub)
     return parser
@@ -315,6 +322,18 @@ def _run(parser, args):
         formats = [f.strip() for f in args.format.split(",") if f.strip()]
         out = Path(args.out) if args.out.strip() else None
         for path in write_report_figures(out, formats, overwrite=args.force):
+            print(path)
+        return 0
+    if args.command == "notebooks":
+        from crane.notebook.chosen_crane import CRANE_NOTEBOOKS, run_notebooks  # Jupyter only for this command
+
+        stems = CRANE_NOTEBOOKS
+        if args.only:
+            wanted = [w.strip() for w in args.only.split(",") if w.strip()]
+            stems = tuple(s for s in CRANE_NOTEBOOKS if s[:2] in wanted)
+            if len(stems) != len(wanted):
+                raise CraneInputError(f"--only: {args.only!r}; valid: {', '.join(s[:2] for s in CRANE_NOTEBOOKS)}")
+        for path in run_notebooks(args.crane, args.out, stems):
             print(path)
         return 0
     if args.command == "standards":

@@ -15,13 +15,16 @@ from crane.analysis.beam import three_mass_at, Crane
 from crane.figures.beam import BeamRunFigure
 from crane.figures.plotting import freeze_layout
 from crane.numerics.solvers import solve
-from crane.params.parameters import CraneParameters
+from crane.params.parameters import RANGES, CraneParameters, Slider
 from crane.params.units import KN, MM
-from crane.physics.beam import STEEL_ZETA, BeamGirder
-from crane.notebook.widgets import SLIDERS, LiveFigure, SliderSpec, make_slider, readout_table
+from crane.physics.beam import STEEL_ZETA, TABLE1_SPAN, BeamGirder
+from crane.notebook.widgets import LiveFigure, SliderSpec, make_slider, readout_table, slider_specs
 
 DAMPING = {"Table 1's ζ = 0.504": "crane", f"steel, ζ = {STEEL_ZETA:.4f}": "steel"}
 #: Two columns of sliders, so that every slider is on screen with the figure it drives (1366 × 768).
+#: The span slider, made for Table 1's assumed 5 m; for another crane it follows its span
+#: (:meth:`crane.params.parameters.Slider.around`).
+SPAN_SLIDER = Slider("span", "span L", "m", 2.5, 15.0, 0.25)
 _NARROW = dict(style={"description_width": "12.5em"}, layout={"width": "29em"})
 
 
@@ -49,6 +52,7 @@ class BeamExplorer(LiveFigure):
         self.base = params or CraneParameters.from_table1()
         self.girder0 = BeamGirder.from_params(self.base) if span is None else BeamGirder.from_params(self.base, span)
         g = self.girder0
+        specs = slider_specs(self.base)   # the sliders follow the crane (widgets.slider_specs)
         self.figure = BeamRunFigure(figsize=(8.8, 4.5))
         self.window_ms = 200
         sliders = {
@@ -56,15 +60,19 @@ class BeamExplorer(LiveFigure):
                                  continuous_update=True, **_NARROW),
             "a_over_L": make_slider("a_over_L", a_over_L, spec=SliderSpec("trolley a/L", "-", 0.05, 0.5, 0.01),
                                     **_NARROW),
-            "span": make_slider("span", g.span, spec=SliderSpec("span L", "m", 2.5, 15.0, 0.25), **_NARROW),
-            "T": make_slider("T", self.base.T, **_NARROW),
-            "load": make_slider("load", self.base.m2, **_NARROW),
+            "span": make_slider("span", g.span, spec=SPAN_SLIDER.around(g.span, TABLE1_SPAN, *RANGES["span"]),
+                                **_NARROW),
+            "T": make_slider("T", self.base.T, spec=specs["T"], **_NARROW),
+            "load": make_slider("load", self.base.m2, spec=specs["load"], **_NARROW),
             "t_ms": W.IntSlider(value=0, min=0, max=self.window_ms, step=1, description="girder at t [ms]",
                                 continuous_update=True, **_NARROW),
         }
         sliders["modes"].unit = ""
         sliders["t_ms"].unit = "ms"
-        self.damping = W.ToggleButtons(options=list(DAMPING.items()), value="crane", description="modal damping",
+        options = list(DAMPING.items())
+        if self.base != CraneParameters.from_table1():   # the crane's own damping ratio, named as such
+            options[0] = (f"the crane's ζ = {float(g.damping_ratio(self.base)):.4f}", "crane")
+        self.damping = W.ToggleButtons(options=options, value="crane", description="modal damping",
                                        style={"description_width": "12.5em", "button_width": "13em"})
         self.play = W.Play(value=0, min=0, max=self.window_ms, step=2, interval=60, description="run the girder",
                            layout={"width": "9em"})

@@ -35,12 +35,14 @@ from crane.analysis.stress import DYNAMIC_COEFFICIENT_PAPER
 from crane.figures.plotting import label, live_figure, text_size
 from crane.numerics.solvers import solve
 from crane.params.errors import CraneInputError
-from crane.params.parameters import SLIDERS, CraneParameters
+from crane.params.parameters import RANGES, SLIDERS, CraneParameters, Slider
 from crane.physics.liftoff import rope_factor_rigid_girder
-from crane.notebook.widgets import LiveFigure, SliderSpec, make_slider
+from crane.notebook.widgets import LiveFigure, make_slider
 
 #: The hoisting-speed slider: the standards' range 0-1.5 m/s (the model needs v > 0).
-SPEED_SLIDER = SliderSpec("hoisting speed v", "m/s", 0.02, 1.5, 0.01)
+#: The speed slider of :class:`SpeedExplorer`, made for Table 1's 0.14 m/s; for another crane it
+#: follows its speed (:meth:`crane.params.parameters.Slider.around`).
+SPEED_SLIDER = Slider("v_diz", "hoisting speed v", "m/s", 0.02, 1.5, 0.01)
 
 
 # -- tables of the lecture page --------------------------------------------------------
@@ -239,7 +241,9 @@ class SpeedExplorer(LectureFigure):
         self.curves = factors_over_speed(self.base, SPEED_GRID)
         import ipywidgets as W
 
-        slider = make_slider("speed", self.base.v_diz if speed is None else speed, spec=SPEED_SLIDER,
+        spec = SPEED_SLIDER.around(self.base.v_diz, CraneParameters.from_table1().v_diz, RANGES["v_diz"][0],
+                                   SPEED_SLIDER.max)   # the codes' axis ends at 1.5 m/s
+        slider = make_slider("speed", self.base.v_diz if speed is None else speed, spec=spec,
                              layout=W.Layout(width="48em"), style={"description_width": "12em"})
         fig = live_figure(figsize=figsize, margins=dict(left=0.075, right=0.655, bottom=0.1, top=0.93))
         self._build(fig)
@@ -404,6 +408,7 @@ class MapExplorer(LectureFigure):
         if map not in MAPS:
             raise CraneInputError(f"unknown map {map!r}; valid: {', '.join(MAPS)}")
         self.base = params or CraneParameters.from_table1()
+        self.where = "Table 1" if self.base == CraneParameters.from_table1() else "the crane"
         self.n, self.cache = n, cache
         self._sweeps = {}
         self.choice = W.Dropdown(options=[(spec.label, key) for key, spec in MAPS.items()], value=map,
@@ -425,7 +430,7 @@ class MapExplorer(LectureFigure):
         self.ax.set_facecolor("0.82")   # masked cells (outside the model) show this grey
         self.cbar = fig.colorbar(ScalarMappable(cmap="viridis"), cax=self.cax)
         (self.star,) = self.ax.plot([], [], "*", ms=24, color="white", mec="k", mew=1.5, zorder=6,
-                                    label="Table 1")
+                                    label=self.where)
         (self.jerk_line,) = self.ax.plot([], [], color="#c0392b", lw=3.0, zorder=5,
                                          label=r"$b_2 v = m_2 g$: load jerked off (grey: outside the model)")
         self.title = self.ax.set_title("")
@@ -505,7 +510,7 @@ class MapExplorer(LectureFigure):
         unit = {"T": "s", "t_k": "s", "load": "kg", "speed": "m/s", "rope_length": "m"}
         took = "from the cache" if self.compute_ms == 0.0 else f"computed in {self.compute_ms:.0f} ms"
         rows = [
-            [_cell("at Table 1 (★)"), _cell(f"{name} = {self.reference_factor:.3f}", True)],
+            [_cell(f"at {self.where} (★)"), _cell(f"{name} = {self.reference_factor:.3f}", True)],
             [_cell("range on the map"), _cell(f"{float(v.min()):.3f} – {float(v.max()):.3f}", True)],
             [_cell("largest at"), _cell(f"{s.x_name} = {s.x[i]:.3g} {unit[s.x_name]}, "
                                         f"{s.y_name} = {s.y[j]:.3g} {unit[s.y_name]}")],
