@@ -134,3 +134,38 @@ def test_motion_explorers_at_the_extremes(name):
             s = explorer.result.summary
             assert math.isfinite(s.psi_girder) and s.psi_girder > 0.5 and abs(s.q1_max_m) < 1.0, (name, corner, s)
             assert "could not update" not in explorer.readout.value
+
+
+@pytest.mark.parametrize("name", ["heavy-20t", "light-2t"])
+def test_factor_and_beam_explorers_start_at_the_crane(name):
+    from crane.analysis.beam import chosen_crane
+    from crane.analysis.crane_design import load_design
+    from crane.notebook.beam import BeamExplorer
+    from crane.notebook.factor import MapExplorer, SpeedExplorer
+
+    design = load_design(name)
+    p = design.params
+    speed = SpeedExplorer(p).sliders["speed"]
+    assert speed.value == p.v_diz and speed.min < p.v_diz < speed.max and _on_grid(p.v_diz, speed)
+    crane = chosen_crane(design)
+    assert crane.name == design.name and crane.girder.span == design.span
+    beam = BeamExplorer(p, span=crane.girder.span)
+    for key, value in (("T", p.T), ("load", p.m2), ("span", design.span)):
+        s = beam.sliders[key]
+        assert s.value == value and s.min < value < s.max and _on_grid(value, s), (key, s)
+    assert math.isfinite(beam.values["psi_q1"]) and beam.values["psi_q1"] > 1.0
+    assert "Table 1" not in str(beam.damping.options[0])
+    maps = MapExplorer(p, n=12)
+    for key in ("lifting", "liftoff_rope"):
+        maps.choice.value = key
+        x, y = maps.star.get_data()
+        assert maps.spec.x[1] < x[0] < maps.spec.x[2] and maps.spec.y[1] < y[0] < maps.spec.y[2], (key, maps.spec)
+        assert "Table 1" not in maps.readout.value and maps.star.get_label() == "the crane"
+
+
+def test_table1_maps_and_speed_slider_unchanged():
+    from crane.analysis.factor import MAPS
+    from crane.notebook.factor import SPEED_SLIDER
+
+    assert all(spec.around(P0) == spec for spec in MAPS.values())
+    assert SPEED_SLIDER.around(P0.v_diz, P0.v_diz, RANGES["v_diz"][0], SPEED_SLIDER.max) is SPEED_SLIDER
