@@ -19,6 +19,7 @@ import re
 from crane.analysis.crane_design import load_design
 from crane.params.crane_file import TABLE1_PRESET, preset_names
 from crane.params.errors import CraneInputError
+from crane.params.files import write_unique
 
 #: The notebooks that take ``CRANE`` (file name stems, in the course's ``notebooks/`` folder).
 CRANE_NOTEBOOKS = ("06_lifting_start", "07_braking_lowering", "08_dynamic_factor", "09_is_three_masses_enough")
@@ -104,7 +105,6 @@ def run_notebooks(crane, folder=None, notebooks=CRANE_NOTEBOOKS, source=None, ti
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError
 
-    from crane.params.files import write_unique
 
     load_design(crane)   # an unknown crane is refused before a kernel starts
     # a crane file by its absolute path: the kernels run in the course's notebook folder
