@@ -1301,7 +1301,6 @@ def beam_lumped_gap_percent():
 
 CLAIMS["10"].append(C("nb10-06", "by less than 0.03 %", beam_lumped_gap_percent, op="<"))
 INPUTS["10"].append(Input("nb10-06", "eq. (1)'s 0.493 is $48/\\pi^4$", "eq. (1)'s factor"))
-INPUTS["10"].append(Input("nb10-06", "(a load up to 1000 kg", "the range of notebooks 06-07's load slider"))
 
 
 # ==== claims of size in words, whose sentence quotes no claimed number =========================

@@ -135,3 +135,43 @@ def run_notebooks(crane, folder=None, notebooks=CRANE_NOTEBOOKS, source=None, ti
         raise CraneInputError(f"cannot make the folder {folder}: {exc.strerror}") from None
     return [write_unique(folder, stem, ".ipynb", lambda handle, nb=nb: nbformat.write(nb, handle),
                          option="run_notebooks") for stem, nb in executed]
+
+
+class RunOnCrane:
+    """Notebook 10's button: run notebooks 06-09 on the crane chosen in a :class:`CraneExplorer`.
+
+    A click calls :func:`run_notebooks` with the explorer's preset (a crane edited in the form:
+    save it as a crane file and call ``run_notebooks`` with its path) and shows the copies
+    written, or the one line of what went wrong, in the status line.
+    """
+
+    def __init__(self, explorer, folder=None):
+        import ipywidgets as W
+
+        self.explorer, self.folder = explorer, folder
+        self.button = W.Button(description="Run notebooks 06-09 on this crane", icon="play",
+                               layout=W.Layout(width="24em"))
+        self.status = W.HTML()
+        self.button.on_click(self._on_click)
+        self.widget = W.HBox([self.button, self.status])
+        self.written = []
+
+    def run(self):
+        """Run them on the explorer's preset; returns the paths written (and lists them in the status)."""
+        import html
+
+        crane = self.explorer.preset.value
+        self.status.value = f"running 06-09 on {html.escape(crane)} (about a minute) ..."
+        self.written = run_notebooks(crane, self.folder)
+        folder = self.written[0].resolve().parent
+        self.status.value = (f"written to <code>{html.escape(str(folder))}</code>: "
+                             + ", ".join(html.escape(p.name) for p in self.written))
+        return self.written
+
+    def _on_click(self, _button):
+        import html
+
+        try:
+            self.run()
+        except (OSError, ValueError) as error:   # CraneInputError is a ValueError
+            self.status.value = f"<span style='color:#c00'>failed: {html.escape(str(error))}</span>"
