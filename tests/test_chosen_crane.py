@@ -106,3 +106,14 @@ def test_a_failing_notebook_writes_nothing(tmp_path):
     with pytest.raises(CraneInputError, match="06_lifting_start on .*my crane.toml: a cell failed: .*a broken cell"):
         run_notebooks(toml, tmp_path / "out", notebooks=CRANE_NOTEBOOKS[:2], source=source)
     assert not (tmp_path / "out").exists()
+
+
+def test_notebook_10s_button_answers_a_failure_in_its_status_line(tmp_path):
+    from types import SimpleNamespace
+
+    from crane.notebook.chosen_crane import RunOnCrane
+
+    button = RunOnCrane(SimpleNamespace(preset=SimpleNamespace(value="no-such-crane")), tmp_path / "out")
+    button._on_click(None)
+    assert "failed" in button.status.value and "neither a preset" in button.status.value
+    assert button.written == [] and not (tmp_path / "out").exists()
