@@ -148,6 +148,8 @@ class MassReductionExplorer(LiveFigure):
 COORD_COLORS = ("#2c5d9e", "#d08a2e", "#4e9a4e")
 MODE_COLORS = {"rigid": "0.45", "rope": "#d08a2e", "girder": "#2c5d9e"}
 MODE_TITLES = {"rigid": "drum rigid-body mode", "rope": "rope mode (load vs. $m_3$)", "girder": "girder mode"}
+#: The same, broken where a mode panel's title would run into its neighbour's.
+MODE_PANEL_TITLES = {"rigid": "drum\nrigid-body mode", "rope": "rope mode\n(load vs. $m_3$)", "girder": "girder\nmode"}
 
 
 class StiffnessExplorer(LiveFigure):
@@ -257,14 +259,14 @@ class StiffnessExplorer(LiveFigure):
         self.cursor.set_xdata([l, l])
         s = self.sliders
         self.ax_f.set_title(f"Lifting: $L$ = {s['L'].value:g} m, $I$ = {s['I'].value:.0f} cm$^4$, "
-                            f"$d$ = {s['d'].value:g} mm, $l$ = {l:g} m", fontsize=9.5)
+                            f"$d$ = {s['d'].value:g} mm, $l$ = {l:g} m", fontsize=9.5, pad=9)
         top = max(float(self.table.to_numpy().max()), float(ext.to_numpy().max()) if show_ext else 0.0)
         self.ax_f.set_ylim(-0.03 * top, 1.12 * top)
         for ax, name in zip(self.ax_modes, MODE_NAMES):
             f, phi = self.modes[name]
             for bar, value in zip(self.bars[name], phi):
                 bar.set_height(value)
-            ax.set_title(f"{MODE_TITLES[name]}\n$f$ = {f:.2f} Hz", fontsize=9.5)
+            ax.set_title(f"{MODE_PANEL_TITLES[name]}\n$f$ = {f:.2f} Hz", fontsize=9.5)
         ext_modes = mode_frequencies(p, variant="rope-loaded") if show_ext else None
         self.values = dict(c1=p.c1, c_ue=p.c_ue, q1_static=p.q1_static, f_st=p.f_st,
                            **{f"f_{n}": self.modes[n][0] for n in MODE_NAMES})
