@@ -238,3 +238,18 @@ def test_beam_sweep_refuses_an_empty_grid(table1, beam):
 
     with pytest.raises(CraneInputError, match="non-empty 1-D grids"):
         beam_sweep(table1, beam, [], [1.5])
+
+
+def test_the_resolving_step_for_rk4_is_one_it_accepts():
+    """A beam of 8 modes needs a finer step than 1 ms: the step found for RK4 passes the step
+    check and is within RK4's stability limit (it once raised a NameError on this path)."""
+    from crane.numerics.rk4_stability import eigenvalues_of, step_limit
+    from crane.params.parameters import CraneParameters
+    from crane.numerics.solvers import check_step, resolving_step
+    from crane.physics.model import CraneModel
+
+    p = CraneParameters.from_table1()
+    phases = CraneModel(p, "lifting", "paper", girder=BeamGirder.from_params(p, modes=8)).phases()
+    h = resolving_step(phases, "rk4")
+    check_step(phases, "rk4", h)
+    assert 0 < h <= step_limit(eigenvalues_of(phases)) and h < 1e-3

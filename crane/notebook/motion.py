@@ -42,7 +42,7 @@ from crane.params.errors import CraneInputError, check_in_range
 from crane.params.parameters import CraneParameters
 from crane.params.units import KN, MM, MPA
 from crane.physics.model import CraneModel, check_choice, drum_stop_estimate
-from crane.notebook.widgets import LiveFigure, make_slider, readout_table, slider_specs
+from crane.notebook.widgets import SLIDERS, LiveFigure, make_slider, readout_table, slider_specs
 
 #: The paper's model and the extension, as shown on the toggle.
 VARIANT_LABELS = {

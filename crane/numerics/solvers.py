@@ -283,11 +283,11 @@ def resolving_step(phases, method="exact", largest=1e-3):
             check_step(phases, method, step)
             return step
         except CraneInputError:
-            lams = np.concatenate([np.linalg.eigvals(phase.A) for phase in phases])
+            lams = eigenvalues_of(phases)  # round-off snapped: a rigid-body mode is exactly zero
             omega = float(np.abs(lams.imag).max())
             limits = [2.0 * math.pi / omega / SAMPLES_PER_PERIOD] if omega > 0 else []
             if method == "rk4":
-                limits.append(min(ray_limit(lam) for lam in lams))
+                limits.append(step_limit(lams))
             raw = 0.999 * min(limits + [step])
             digits = 10 ** (math.floor(math.log10(raw)) - 2)
             step = math.floor(raw / digits) * digits
