@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # Create the venv (once) and install the workbook into it, with the exact versions of the lock.
 #   bash scripts/setup.sh          runtime only (the notebooks)
-#   bash scripts/setup.sh test     runtime + test tools, and a Chromium for the browser tests
+#   bash scripts/setup.sh book     runtime + the book tools (scripts/book.sh), and a Chromium for the PDF
+#   bash scripts/setup.sh test     runtime + book tools + test tools, and a Chromium for the browser tests
 #
-# The ranges live in requirements.txt, requirements-test.txt and pyproject.toml; the versions
+# The ranges live in requirements.txt, requirements-book.txt, requirements-test.txt and pyproject.toml; the versions
 # actually installed are the exact ones of constraints.txt (pip install ... -c constraints.txt),
 # the set with which the test suite passed, so that a course cannot break between two installs.
 # scripts/lock.sh refreshes constraints.txt.
 #
 # Nothing is run when the venv is already in sync: the stamp $VENV/crane-setup.stamp holds a hash
 # of requirements*.txt, constraints.txt, pyproject.toml and this script, and the mode; pip runs
-# only when it differs (a "test" venv also serves the runtime). pip's output goes to
+# only when it differs (a "test" venv also serves "book" and the runtime, a "book" venv the runtime). pip's output goes to
 # $VENV/crane-setup.log; the terminal gets a few lines.
 #
 # Environment:
@@ -27,8 +28,9 @@ VENV=${CRANE_VENV:-.venv}
 MODE=${1:-runtime}
 case $MODE in
   runtime) REQ=requirements.txt ;;
+  book) REQ=requirements-book.txt ;;
   test) REQ=requirements-test.txt ;;
-  *) echo "usage: bash scripts/setup.sh [test]" >&2; exit 2 ;;
+  *) echo "usage: bash scripts/setup.sh [book | test]" >&2; exit 2 ;;
 esac
 LATEST=${CRANE_LATEST:-0}
 STAMP=$VENV/crane-setup.stamp
@@ -45,7 +47,7 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 
 inputs_hash() {
-  "$VENV/bin/python" - requirements.txt requirements-test.txt constraints.txt pyproject.toml scripts/setup.sh <<'EOF'
+  "$VENV/bin/python" - requirements.txt requirements-book.txt requirements-test.txt constraints.txt pyproject.toml scripts/setup.sh <<'EOF'
 import hashlib, sys
 h = hashlib.sha256()
 for name in sys.argv[1:]:
@@ -105,7 +107,9 @@ hash=$(inputs_hash)
 synced=0 stamp_hash="" stamp_mode=""
 if [ "$LATEST" != 1 ] && [ -f "$STAMP" ]; then
   read -r stamp_hash stamp_mode <"$STAMP" || true
-  if [ "$stamp_hash" = "$hash" ] && { [ "$stamp_mode" = "$MODE" ] || [ "$stamp_mode" = test ]; }; then
+  # each mode holds the one before: runtime < book < test
+  rank() { case $1 in runtime) echo 0 ;; book) echo 1 ;; test) echo 2 ;; *) echo -1 ;; esac; }
+  if [ "$stamp_hash" = "$hash" ] && [ "$(rank "$stamp_mode")" -ge "$(rank "$MODE")" ]; then
     synced=1
   fi
 fi
@@ -127,7 +131,7 @@ if [ "$synced" = 0 ]; then
   fi
 fi
 
-# --- the browser for the browser tests (test mode only) ------------------------------------
+# --- the browser for the browser tests and the book's PDF (test and book modes) -------------
 # The rule, the same here and in the tests (tests/browser_support.py), first found wins:
 #   1. $CRANE_CHROMIUM, when set and not empty;
 #   2. /usr/bin/chromium (Debian's chromium package);
@@ -143,7 +147,7 @@ fi
 # (.ci/run sets it, so CI keeps requiring them). An install that failed is not tried again until
 # the inputs of the stamp change (or remove $VENV/crane-chromium-tried).
 browser=""
-if [ "$MODE" = test ]; then
+if [ "$MODE" = test ] || [ "$MODE" = book ]; then
   TRIED=$VENV/crane-chromium-tried
   playwright_chromium() {  # the executable of Playwright's own Chromium, when installed
     local p
@@ -184,6 +188,8 @@ if [ "$MODE" = test ]; then
   elif [ "${CRANE_REQUIRE_BROWSER:-}" = 1 ]; then what="test; Chromium: none, the browser tests will fail (CRANE_REQUIRE_BROWSER=1)"
   else what="test; Chromium: none, the browser tests will skip"
   fi
+elif [ "$MODE" = book ]; then
+  what="book; Chromium for the PDF: ${browser:-none}"
 else
   what=runtime
 fi

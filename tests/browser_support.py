@@ -579,6 +579,37 @@ def _widget_refs(value):
     return []
 
 
+def count_figures(nb, cells=None):
+    """The number of figures an executed notebook displays: matplotlib canvases (ipympl widgets)
+    and live figures (FigureView) reachable from a displayed widget (the notebook's saved widget
+    state), plus images in outputs that are not widgets."""
+    cells = nb.cells if cells is None else cells
+    state = nb.metadata.get("widgets", {}).get("application/vnd.jupyter.widget-state+json", {}).get("state", {})
+    canvases, images, seen = set(), 0, set()
+
+    def walk(model_id):
+        if model_id in seen or model_id not in state:
+            return
+        seen.add(model_id)
+        model = state[model_id]
+        if model.get("model_module") == "jupyter-matplotlib" and model.get("model_name") == "MPLCanvasModel":
+            canvases.add(model_id)
+        elif model.get("model_module") == "anywidget" and "first_scene" in model.get("state", {}):
+            canvases.add(model_id)  # a live figure (crane.notebook.figure_view.FigureView)
+        for ref in _widget_refs(model.get("state", {})):
+            walk(ref)
+
+    for cell in cells:
+        for out in cell.get("outputs", []):
+            data = out.get("data", {})
+            view = data.get("application/vnd.jupyter.widget-view+json")
+            if view:
+                walk(view["model_id"])
+            elif "image/png" in data or "image/svg+xml" in data:
+                images += 1
+    return len(canvases) + images
+
+
 def notebook_figures(path, env=None, timeout_s=180):
     """What the notebook's own cells show, from a run in a fresh kernel (nbclient, no browser).
 
@@ -601,32 +632,10 @@ def notebook_figures(path, env=None, timeout_s=180):
     finally:
         os.environ.clear()
         os.environ.update(saved)
-    state = nb.metadata.get("widgets", {}).get("application/vnd.jupyter.widget-state+json", {}).get("state", {})
-    canvases, images, seen = set(), 0, set()
-
-    def walk(model_id):
-        if model_id in seen or model_id not in state:
-            return
-        seen.add(model_id)
-        model = state[model_id]
-        if model.get("model_module") == "jupyter-matplotlib" and model.get("model_name") == "MPLCanvasModel":
-            canvases.add(model_id)
-        elif model.get("model_module") == "anywidget" and "first_scene" in model.get("state", {}):
-            canvases.add(model_id)  # a live figure (crane.notebook.figure_view.FigureView)
-        for ref in _widget_refs(model.get("state", {})):
-            walk(ref)
-
-    for cell in nb.cells[:-1]:
-        for out in cell.get("outputs", []):
-            data = out.get("data", {})
-            view = data.get("application/vnd.jupyter.widget-view+json")
-            if view:
-                walk(view["model_id"])
-            elif "image/png" in data or "image/svg+xml" in data:
-                images += 1
+    count = count_figures(nb, cells=nb.cells[:-1])
     probe = next(line for out in nb.cells[-1].outputs if out.get("output_type") == "stream"
                  for line in out["text"].splitlines() if line.startswith("CRANE_FIGURES "))
-    return {"count": len(canvases) + images, "figures": json.loads(probe[len("CRANE_FIGURES "):])}
+    return {"count": count, "figures": json.loads(probe[len("CRANE_FIGURES "):])}
 
 
 #: Every figure on the page (ipympl canvases, live figures and images in outputs), what a

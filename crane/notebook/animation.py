@@ -4,6 +4,7 @@ from IPython.display import display
 import ipywidgets as W
 
 from crane.figures.plotting import screen_figure
+from crane.notebook.static import FigureBox
 
 
 def animation_player(anim, interval_ms=60):
@@ -40,4 +41,5 @@ def animation_player(anim, interval_ms=60):
 
     slider.observe(show, names="value")
     anim.play, anim.slider = play, slider
-    return W.VBox([W.HBox([play, slider]), canvas])
+    # displayed with a picture of the first frame for a viewer without a kernel (crane.notebook.static)
+    return FigureBox([W.HBox([play, slider]), canvas])

@@ -18,6 +18,7 @@ from crane.analysis.motion import GROUND_SLIDERS
 from crane.figures.exports import export_figure, parameter_stem
 from crane.figures.plotting import lecture_text
 from crane.notebook.figure_view import FigureView
+from crane.notebook.static import FigureBox
 
 
 @dataclass(frozen=True)
@@ -154,8 +155,8 @@ class LiveFigure:
         What the export bar saves.
     view : FigureView
         The figure on screen.
-    widget : ipywidgets.VBox
-        What the notebook displays.
+    widget : crane.notebook.static.FigureBox
+        What the notebook displays (a VBox whose display also carries a picture of the figure).
     """
 
     case = "lifting"
@@ -176,8 +177,9 @@ class LiveFigure:
             slider.observe(self._on_change, names="value")
         for control in controls:  # toggles, dropdowns: re-solve on change too
             control.observe(self._on_change, names="value")
-        # the sliders right above the figure they drive; the readout below it
-        self._widget = W.VBox([W.VBox([*sliders.values(), *controls]), self.view, self.readout,
+        # the sliders right above the figure they drive; the readout below it; displayed with a
+        # static picture of the figure for a viewer without a kernel (crane.notebook.static)
+        self._widget = FigureBox([W.VBox([*sliders.values(), *controls]), self.view, self.readout,
                                self.export_bar.widget])
 
     @property

@@ -1,0 +1,175 @@
+"""Print the book's one-page HTML (Sphinx ``singlehtml``) to a PDF with headless Chromium.
+
+Why Chromium and not LaTeX: the browser the workbook's tests already drive prints
+exactly the pages of the HTML build (the same outputs, the same MathJax), while a
+LaTeX build needs a TeX distribution of about a gigabyte and renders the
+notebooks' HTML tables and widgets' pictures differently.
+
+The page is served from 127.0.0.1 (nothing else is requested: the requests are
+recorded and any other host fails the print). Before printing: MathJax has
+typeset every equation (SVG paths, vector in the PDF), every picture is loaded,
+a title page and a contents page are made, each chapter starts on a new page.
+A first print finds the page of each chapter (Chromium's PDF outline, read with
+pypdf); the second prints those numbers into the contents. Every page but the
+title page has its number at the foot ("n / total").
+"""
+from contextlib import contextmanager
+import functools
+import http.server
+import io
+import os
+from pathlib import Path
+import threading
+from urllib.parse import urlparse
+
+#: Where Chromium may go: the book's own server.
+LOCAL_HOSTS = {"127.0.0.1", "localhost", "::1", "[::1]"}
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync", "--disable-dev-shm-usage"]
+FOOTER = ("<div style='font-size:9px; width:100%; text-align:center; color:#555; "
+          "font-family:sans-serif'><span class='pageNumber'></span> / <span class='totalPages'></span></div>")
+PDF_OPTIONS = dict(format="A4", print_background=True, display_header_footer=True,
+                   header_template="<div></div>", footer_template=FOOTER,
+                   margin={"top": "16mm", "bottom": "18mm", "left": "15mm", "right": "15mm"})
+
+#: Title page, contents, chapters on their own pages; returns the chapters' titles and anchors.
+PREPARE = r"""
+() => {
+  const article = document.querySelector('article.bd-article') || document.querySelector('main') || document.body;
+  const sections = [...article.querySelectorAll(':scope section')].filter(s => s.querySelector(':scope > h1'));
+  const [title, ...chapters] = sections;
+  title.classList.add('crane-title-page');
+  const toc = document.createElement('nav');
+  toc.className = 'crane-contents';
+  toc.innerHTML = '<h2>Contents</h2>';
+  const list = document.createElement('ol');
+  chapters.forEach((s, i) => {
+    s.classList.add('crane-chapter');
+    const h = s.querySelector(':scope > h1');
+    const text = h.textContent.replace(/[#¶]\s*$/, '').trim();
+    const li = document.createElement('li');
+    li.innerHTML = `<a href="#${s.id}"></a><span class="crane-page" data-chapter="${i}"></span>`;
+    li.querySelector('a').textContent = text;
+    list.appendChild(li);
+  });
+  toc.appendChild(list);
+  // the contents after the title page's text, before the first chapter
+  (chapters.length ? chapters[0] : title).before(toc);
+  return chapters.map(s => ({id: s.id, title: s.querySelector(':scope > h1').textContent.replace(/[#¶]\s*$/, '').trim()}));
+}
+"""
+
+STYLE = r"""
+@page { size: A4; }
+.crane-title-page > h1 { font-size: 2.3em; margin-top: 30mm; }
+.crane-title-page { break-after: page; }
+.crane-contents { break-after: page; }
+.crane-contents ol { list-style: none; padding-left: 0; }
+.crane-contents li { display: flex; gap: 0.5em; margin: 0.35em 0; }
+.crane-contents li a { flex: 1; color: inherit; text-decoration: none; }
+.crane-contents .crane-page { min-width: 3em; text-align: right; }
+.crane-chapter { break-before: page; }
+"""
+
+
+def find_chromium():
+    """``$CRANE_CHROMIUM``, Debian's /usr/bin/chromium, else None (Playwright's own Chromium)."""
+    for candidate in (os.environ.get("CRANE_CHROMIUM"), "/usr/bin/chromium"):
+        if candidate and Path(candidate).exists():
+            return candidate
+    return None
+
+
+@contextmanager
+def serving(folder):
+    """An HTTP server of ``folder`` on 127.0.0.1 (a free port); yields its base URL."""
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Quiet, directory=str(folder)))
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_address[1]}"
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+def wait_ready(page, timeout_ms=120_000):
+    """Until MathJax has typeset the page and every picture is loaded."""
+    page.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise",
+                           timeout=timeout_ms)
+    page.evaluate("() => MathJax.startup.promise.then(() => MathJax.typesetPromise ? MathJax.typesetPromise() : null)")
+    page.wait_for_function("() => [...document.images].every(i => i.complete && i.naturalWidth > 0)",
+                           timeout=timeout_ms)
+
+
+def chapter_pages(pdf_bytes, chapters):
+    """Page number (1-based) of each chapter, from the PDF's outline."""
+    from pypdf import PdfReader
+
+    reader = PdfReader(io.BytesIO(pdf_bytes))
+    found = {}
+
+    def walk(items):
+        for item in items:
+            if isinstance(item, list):
+                walk(item)
+            else:
+                title = " ".join(str(item.title).split())
+                found.setdefault(title, reader.get_destination_page_number(item) + 1)
+
+    walk(reader.outline)
+    pages = []
+    for ch in chapters:
+        title = " ".join(ch["title"].split())
+        page = found.get(title)
+        if page is None:  # the outline's text may differ in spaces or symbols: the first page with the title
+            page = next((i + 1 for i, p in enumerate(reader.pages) if title[:30] in " ".join((p.extract_text() or "").split())), None)
+        pages.append(page)
+    return pages
+
+
+def print_book(index_html, pdf_path, executable=None):
+    """Print ``index_html`` (a singlehtml build) to ``pdf_path``; returns {pages, images, chapters, requests}."""
+    from playwright.sync_api import sync_playwright
+    from pypdf import PdfReader
+
+    index_html = Path(index_html)
+    requests = []
+    with serving(index_html.parent) as base, sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=executable or find_chromium(), headless=True,
+                                     args=CHROMIUM_ARGS)
+        try:
+            page = browser.new_page(viewport={"width": 1000, "height": 1400})
+            page.on("request", lambda r: requests.append(r.url))
+            page.route(lambda url: (urlparse(url).hostname or "") not in LOCAL_HOSTS
+                       and urlparse(url).scheme in ("http", "https", "ws", "wss"),
+                       lambda route: route.abort())
+            page.goto(f"{base}/{index_html.name}", wait_until="load", timeout=120_000)
+            page.emulate_media(media="print")
+            page.add_style_tag(content=STYLE)
+            wait_ready(page)
+            chapters = page.evaluate(PREPARE)
+            first = page.pdf(**PDF_OPTIONS, outline=True)
+            numbers = chapter_pages(first, chapters)
+            page.evaluate("""(numbers) => document.querySelectorAll('.crane-contents .crane-page')
+                               .forEach((el, i) => { el.textContent = numbers[i] == null ? '' : String(numbers[i]); })""",
+                          numbers)
+            pdf = page.pdf(**PDF_OPTIONS, outline=True)
+        finally:
+            browser.close()
+    outside = [u for u in requests if urlparse(u).scheme in ("http", "https", "ws", "wss")
+               and (urlparse(u).hostname or "") not in LOCAL_HOSTS]
+    if outside:
+        raise RuntimeError(f"the book asked for {len(outside)} address(es) outside localhost: {outside[:5]}")
+    Path(pdf_path).parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(str(pdf_path) + ".part")
+    tmp.write_bytes(pdf)
+    tmp.replace(pdf_path)
+    reader = PdfReader(io.BytesIO(pdf))
+    return {"pages": len(reader.pages), "images": sum(len(p.images) for p in reader.pages),
+            "chapters": [{**c, "page": n} for c, n in zip(chapters, numbers)], "requests": requests}
