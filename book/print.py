@@ -10,8 +10,8 @@ recorded and any other host fails the print). Before printing: MathJax has
 typeset every equation (SVG paths, vector in the PDF), every picture is loaded,
 a title page and a contents page are made, each chapter starts on a new page.
 A first print finds the page of each chapter (Chromium's PDF outline, read with
-pypdf); the second prints those numbers into the contents. Every page but the
-title page has its number at the foot ("n / total").
+pypdf); the second prints those numbers into the contents. Every
+page has its number at the foot ("n / total").
 """
 from contextlib import contextmanager
 import functools
@@ -33,40 +33,46 @@ PDF_OPTIONS = dict(format="A4", print_background=True, display_header_footer=Tru
                    header_template="<div></div>", footer_template=FOOTER,
                    margin={"top": "16mm", "bottom": "18mm", "left": "15mm", "right": "15mm"})
 
-#: Title page, contents, chapters on their own pages; returns the chapters' titles and anchors.
+#: Title page (the index's title and text), contents (its toctree, on a page of its own, a page
+#: number for each entry), each chapter on a new page; returns the chapters' titles and anchors.
 PREPARE = r"""
 () => {
-  const article = document.querySelector('article.bd-article') || document.querySelector('main') || document.body;
-  const sections = [...article.querySelectorAll(':scope section')].filter(s => s.querySelector(':scope > h1'));
-  const [title, ...chapters] = sections;
-  title.classList.add('crane-title-page');
-  const toc = document.createElement('nav');
-  toc.className = 'crane-contents';
-  toc.innerHTML = '<h2>Contents</h2>';
-  const list = document.createElement('ol');
-  chapters.forEach((s, i) => {
-    s.classList.add('crane-chapter');
-    const h = s.querySelector(':scope > h1');
-    const text = h.textContent.replace(/[#¶]\s*$/, '').trim();
+  const article = document.querySelector('article.bd-article') || document.body;
+  const first = article.querySelector('section');
+  if (first) first.classList.add('crane-title-page');
+  // singlehtml puts each document of a toctree into the toctree's place, after a <span id="document-...">
+  const anchors = [...article.querySelectorAll('.toctree-wrapper > span[id^="document-"]')];
+  const nav = document.createElement('nav');
+  nav.className = 'crane-contents';
+  nav.innerHTML = '<h2>Contents</h2><ul></ul>';
+  const list = nav.querySelector('ul');
+  const chapters = [];
+  for (const anchor of anchors) {
+    const section = anchor.nextElementSibling;
+    if (!section || section.tagName !== 'SECTION') continue;
+    section.classList.add('crane-chapter');
+    const heading = section.querySelector('h1, h2, h3');
+    const title = heading.textContent.replace(/[#¶]\s*$/, '').trim();
     const li = document.createElement('li');
-    li.innerHTML = `<a href="#${s.id}"></a><span class="crane-page" data-chapter="${i}"></span>`;
-    li.querySelector('a').textContent = text;
+    li.innerHTML = `<a href="#${section.id}"></a><span class="crane-page" data-chapter="${chapters.length}"></span>`;
+    li.querySelector('a').innerHTML = heading.innerHTML;
+    li.querySelectorAll('.headerlink').forEach(e => e.remove());
     list.appendChild(li);
-  });
-  toc.appendChild(list);
-  // the contents after the title page's text, before the first chapter
-  (chapters.length ? chapters[0] : title).before(toc);
-  return chapters.map(s => ({id: s.id, title: s.querySelector(':scope > h1').textContent.replace(/[#¶]\s*$/, '').trim()}));
+    chapters.push({id: section.id, title});
+  }
+  const wrapper = article.querySelector('.toctree-wrapper');
+  (wrapper || article.lastElementChild).before(nav);
+  return chapters;
 }
 """
 
 STYLE = r"""
 @page { size: A4; }
-.crane-title-page > h1 { font-size: 2.3em; margin-top: 30mm; }
-.crane-title-page { break-after: page; }
-.crane-contents { break-after: page; }
-.crane-contents ol { list-style: none; padding-left: 0; }
-.crane-contents li { display: flex; gap: 0.5em; margin: 0.35em 0; }
+.crane-title-page > h1 { font-size: 2.4em; margin-top: 35mm; }
+.onlyprint { display: none !important; }
+.crane-contents { break-before: page; }
+.crane-contents ul { list-style: none; padding-left: 0; }
+.crane-contents li { display: flex; gap: 0.5em; margin: 0.45em 0; }
 .crane-contents li a { flex: 1; color: inherit; text-decoration: none; }
 .crane-contents .crane-page { min-width: 3em; text-align: right; }
 .crane-chapter { break-before: page; }
@@ -127,8 +133,8 @@ def chapter_pages(pdf_bytes, chapters):
     for ch in chapters:
         title = " ".join(ch["title"].split())
         page = found.get(title)
-        if page is None:  # the outline's text may differ in spaces or symbols: the first page with the title
-            page = next((i + 1 for i, p in enumerate(reader.pages) if title[:30] in " ".join((p.extract_text() or "").split())), None)
+        if page is None:  # the outline's text may differ in spaces or symbols (math): the start of the title
+            page = next((n for t, n in found.items() if t[:20] == title[:20]), None)
         pages.append(page)
     return pages
 
@@ -154,12 +160,12 @@ def print_book(index_html, pdf_path, executable=None):
             page.add_style_tag(content=STYLE)
             wait_ready(page)
             chapters = page.evaluate(PREPARE)
-            first = page.pdf(**PDF_OPTIONS, outline=True)
+            first = page.pdf(**PDF_OPTIONS, outline=True, tagged=True)
             numbers = chapter_pages(first, chapters)
             page.evaluate("""(numbers) => document.querySelectorAll('.crane-contents .crane-page')
                                .forEach((el, i) => { el.textContent = numbers[i] == null ? '' : String(numbers[i]); })""",
                           numbers)
-            pdf = page.pdf(**PDF_OPTIONS, outline=True)
+            pdf = page.pdf(**PDF_OPTIONS, outline=True, tagged=True)
         finally:
             browser.close()
     outside = [u for u in requests if urlparse(u).scheme in ("http", "https", "ws", "wss")

@@ -149,11 +149,25 @@ def main():
         # the package or the lock changed: every notebook runs again
         for folder in (CACHE, OUT / "doctrees"):
             shutil.rmtree(folder, ignore_errors=True)
+    config_stamp = OUT / "config.sha256"
+    config = inputs_hash_of(*sorted(p for p in BOOK.rglob("*") if p.is_file() and "__pycache__" not in p.parts))
+    if not config_stamp.exists() or config_stamp.read_text().strip() != config:
+        # the book's configuration changed (Sphinx sees its values, not its code): every page is read again
+        shutil.rmtree(OUT / "doctrees", ignore_errors=True)
     changed = stage()
     print(f"book: {len(notebooks())} notebooks staged ({len(changed)} files changed)", flush=True)
+    built_stamp = OUT / "built.sha256"
+    built = inputs_hash_of(Path(__file__)) + tree_hash(SRC) + config + digest
+    if (built_stamp.exists() and built_stamp.read_text().strip() == built and (HTML / "index.html").exists()
+            and PDF.exists()):
+        print(f"book: up to date in {time.perf_counter() - t0:.1f} s (sources, package, lock and configuration "
+              f"as built): {HTML / 'index.html'}, {PDF}")
+        return
+    built_stamp.unlink(missing_ok=True)
     t = time.perf_counter()
     sphinx("html", HTML)
     stamp.write_text(digest + "\n")
+    config_stamp.write_text(config + "\n")
     print(f"book: HTML in {time.perf_counter() - t:.0f} s: {HTML / 'index.html'}", flush=True)
     t = time.perf_counter()
     sphinx("singlehtml", SINGLE)
@@ -171,6 +185,7 @@ def main():
         pdf_stamp.write_text(pages + "\n")
         print(f"book: PDF in {time.perf_counter() - t:.0f} s: {PDF} ({info['pages']} pages, "
               f"{info['images']} images)")
+    built_stamp.write_text(built + "\n")
     print(f"book: done in {time.perf_counter() - t0:.0f} s")
 
 

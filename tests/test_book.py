@@ -181,9 +181,15 @@ def test_book_pdf(book, expected):
     from pypdf import PdfReader
 
     reader = PdfReader(io.BytesIO(PDF.read_bytes()))
-    texts = [" ".join((p.extract_text() or "").split()) for p in reader.pages]
-    assert "Bridge crane dynamics" in texts[0], texts[0][:200]
-    contents = next((i for i, t in enumerate(texts[:4]) if "Contents" in t), None)
+    texts = {}
+
+    def text(i):  # the text of page i (0-based), read when needed (pypdf takes a while a page)
+        if i not in texts:
+            texts[i] = " ".join((reader.pages[i].extract_text() or "").split())
+        return texts[i]
+
+    assert "Bridge crane dynamics" in text(0), text(0)[:200]
+    contents = next((i for i in range(4) if "Contents" in text(i)), None)
     assert contents is not None, "no contents page"
     outline = {}
 
@@ -205,13 +211,20 @@ def test_book_pdf(book, expected):
         if start is None:
             problems.append(f"{path.stem}: not in the PDF's outline ({words!r})")
             continue
-        if words not in texts[start - 1]:
+        if words not in text(start - 1):
             problems.append(f"{path.stem}: its title is not on page {start}")
-        if not re.search(re.escape(words[:16]) + r".*?\b%d\b" % start, texts[contents]):
+        if not re.search(re.escape(words[:16]) + r".*?\b%d\b" % start, text(contents)):
             problems.append(f"{path.stem}: the contents do not give page {start}")
-    for page in reader.pages:
-        for image in page.images:
-            pictures.append(image.image.size)
+    seen = set()
+    for page in reader.pages:  # the image objects of each page, not decoded: their size in pixels
+        xobjects = (page.get("/Resources") or {}).get("/XObject") or {}
+        for name in xobjects:
+            ref = xobjects.raw_get(name)
+            obj = xobjects[name].get_object()
+            key = getattr(ref, "idnum", id(obj))
+            if obj.get("/Subtype") == "/Image" and key not in seen:
+                seen.add(key)
+                pictures.append((int(obj["/Width"]), int(obj["/Height"])))
     figures = [s for s in pictures if s[0] >= MIN_PICTURE_PX]
     print(f"\nPDF: {len(reader.pages)} pages, {len(pictures)} images, {len(figures)} of them "
           f">= {MIN_PICTURE_PX} px wide; figures in the notebooks: {sum(expected.values())}")
