@@ -68,7 +68,7 @@ PREPARE = r"""
 
 STYLE = r"""
 @page { size: A4; }
-.crane-title-page > h1 { font-size: 2.4em; margin-top: 35mm; }
+.crane-title-page > h1 { display: block !important; font-size: 2.4em; margin-top: 35mm; }
 .onlyprint { display: none !important; }
 .crane-contents { break-before: page; }
 .crane-contents ul { list-style: none; padding-left: 0; }
@@ -114,28 +114,30 @@ def wait_ready(page, timeout_ms=120_000):
 
 
 def chapter_pages(pdf_bytes, chapters):
-    """Page number (1-based) of each chapter, from the PDF's outline."""
+    """Page number (1-based) of each chapter, from the PDF's outline: the chapters in order, each the
+    first heading after the one before with its title (or, where MathJax's symbols make the
+    outline's text differ, the start of its title)."""
     from pypdf import PdfReader
 
     reader = PdfReader(io.BytesIO(pdf_bytes))
-    found = {}
+    entries = []
 
     def walk(items):
         for item in items:
             if isinstance(item, list):
                 walk(item)
             else:
-                title = " ".join(str(item.title).split())
-                found.setdefault(title, reader.get_destination_page_number(item) + 1)
+                entries.append((" ".join(str(item.title).split()), reader.get_destination_page_number(item) + 1))
 
     walk(reader.outline)
-    pages = []
+    pages, k = [], 0
     for ch in chapters:
         title = " ".join(ch["title"].split())
-        page = found.get(title)
-        if page is None:  # the outline's text may differ in spaces or symbols (math): the start of the title
-            page = next((n for t, n in found.items() if t[:20] == title[:20]), None)
-        pages.append(page)
+        found = next((j for j in range(k, len(entries)) if entries[j][0] == title), None)
+        if found is None:
+            found = next((j for j in range(k, len(entries)) if entries[j][0][:20] == title[:20]), None)
+        pages.append(None if found is None else entries[found][1])
+        k = k if found is None else found + 1
     return pages
 
 
