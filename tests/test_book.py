@@ -176,6 +176,15 @@ def test_book_pages(book, expected, chromium, out_dir):
     assert not problems, "\n".join(problems)
 
 
+def _plain(text):
+    """Text with ligatures as letters (the PDF's "ﬀ"), typographic quotes as typed ones (MyST turns
+    ' into ’) and single spaces."""
+    import unicodedata
+
+    text = unicodedata.normalize("NFKC", text)
+    return " ".join(text.replace("\u2019", "'").replace("\u2018", "'").split())
+
+
 def test_book_pdf(book, expected):
     """The PDF: title page, contents with page numbers, every notebook, every figure at print resolution."""
     from pypdf import PdfReader
@@ -205,15 +214,16 @@ def test_book_pdf(book, expected):
     for path in NOTEBOOKS:
         nb = json.loads(path.read_text(encoding="utf-8"))
         title = " ".join("".join(nb["cells"][0]["source"]).splitlines()[0].lstrip("# ").split())
-        # MathJax's SVG carries no text: compare the title's words outside $...$
-        words = re.sub(r"\$[^$]*\$", "", title).split(" · ", 1)[-1][:24]
-        start = next((n for t, n in outline.items() if words in t), None)
+        number = title.split(" · ")[0]  # "02": each chapter's heading starts with its number
+        # MathJax's SVG carries no text: compare the title's words before any $...$
+        words = _plain(title.split("$")[0])[:28].strip()
+        start = next((n for t, n in outline.items() if _plain(t).startswith(f"{number} · ")), None)
         if start is None:
-            problems.append(f"{path.stem}: not in the PDF's outline ({words!r})")
+            problems.append(f"{path.stem}: not in the PDF's outline ({number} · ...)")
             continue
-        if words not in text(start - 1):
-            problems.append(f"{path.stem}: its title is not on page {start}")
-        if not re.search(re.escape(words[:16]) + r".*?\b%d\b" % start, text(contents)):
+        if words not in _plain(text(start - 1)):
+            problems.append(f"{path.stem}: its title ({words!r}) is not on page {start}")
+        if not re.search(re.escape(words) + r".*?\b%d\b" % start, _plain(text(contents))):
             problems.append(f"{path.stem}: the contents do not give page {start}")
     seen = set()
     for page in reader.pages:  # the image objects of each page, not decoded: their size in pixels
