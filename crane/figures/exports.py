@@ -1,46 +1,31 @@
-"""Safe file names for exports: nothing a user made is overwritten silently."""
+"""Exports: file names, the figures and CSVs of the export bar, the CSV header and its reader.
+
+Every file is written whole or not at all (:mod:`crane.params.files`): nothing a user made is
+overwritten, and a kill or a full disk never leaves a part of a file under its name."""
+import ast
+import math
 from pathlib import Path
 import re
 
-from crane.params.errors import CraneInputError
-from crane.params.parameters import FIELDS
+from crane.params.errors import CraneInputError, DataFileError
+from crane.params.files import check_regular_file, decode_text, target_path, write_new, write_unique
+from crane.params.parameters import BEAM_FIELDS, FIELDS, RANGES
 
 
 def safe_path(path, *, overwrite=False, option="path"):
-    """Return ``Path(path)`` if a file may be written there, else raise CraneInputError.
-
-    An empty name, a folder, or a missing parent folder is refused; an
-    existing file too unless ``overwrite`` is true. The file itself is
-    created only when written (:func:`open_new`), so that one that appears in
-    the meantime is kept.
-    """
-    if path is None or not str(path).strip():
-        raise CraneInputError(f"{option} needs a file name, got {str(path)!r}")
-    path = Path(path)
-    if path.is_dir():
-        raise CraneInputError(f"{option}: {path} is a folder; give a file name")
-    if path.exists() and not overwrite:
-        raise CraneInputError(f"{option}: {path} exists; refusing to overwrite it (use --force)")
-    if not path.parent.is_dir():
-        raise CraneInputError(f"{option}: folder {path.parent} does not exist")
-    return path
+    """Return ``Path(path)`` if a file may be written there, else raise CraneInputError
+    (:func:`crane.params.files.target_path`; the file is written by :func:`write_file`)."""
+    return target_path(path, overwrite=overwrite, option=option)
 
 
-def open_new(path, *, overwrite=False, binary=False, option="path"):
-    """Open ``path`` for writing: created exclusively (mode ``"x"``) unless ``overwrite``.
-
-    A file that appeared since :func:`safe_path` checked is kept: CraneInputError.
-    """
-    mode = ("w" if overwrite else "x") + ("b" if binary else "")
-    try:
-        return open(path, mode, **({} if binary else {"encoding": "utf-8", "newline": ""}))
-    except FileExistsError:
-        raise CraneInputError(f"{option}: {path} was created while this ran; keeping it "
-                              "(run again with --force to replace it)") from None
+def write_file(path, write, *, overwrite=False, binary=False, option="path"):
+    """Write a file whole or not at all (:func:`crane.params.files.write_new`); returns its Path."""
+    return write_new(path, write, overwrite=overwrite, binary=binary, option=option)
 
 
 def unique_path(folder, stem, suffix):
-    """``folder/stem.suffix``, or ``stem-2.suffix``, ``stem-3`` ... if taken."""
+    """``folder/stem.suffix``, or ``stem-2.suffix``, ``stem-3`` ... if taken (for display; the
+    export itself takes its name as it is written, :func:`crane.params.files.write_unique`)."""
     folder = Path(folder)
     candidate = folder / f"{stem}{suffix}"
     n = 2
@@ -48,22 +33,6 @@ def unique_path(folder, stem, suffix):
         candidate = folder / f"{stem}-{n}{suffix}"
         n += 1
     return candidate
-
-
-def open_unique(folder, stem, suffix, binary=False):
-    """(path, handle) of a file created exclusively as ``stem``, ``stem-2``, ... ``suffix`` in folder.
-
-    The first free name is taken at the moment of creation (mode ``"x"``), so
-    two exports never write to one file and none replaces a file that exists.
-    """
-    folder = Path(folder)
-    n = 1
-    while True:
-        path = folder / (f"{stem}{suffix}" if n == 1 else f"{stem}-{n}{suffix}")
-        try:
-            return path, open(path, "xb" if binary else "x", **({} if binary else {"encoding": "utf-8", "newline": ""}))
-        except FileExistsError:
-            n += 1
 
 
 def parameter_stem(case, **values):
@@ -112,40 +81,143 @@ def header_value(value):
 
 def header_line(name, value):
     """``# name = value unit``: the unit of a parameter field from
-    :data:`crane.params.parameters.FIELDS` (none for other names)."""
-    unit = FIELDS[name][1] if name in FIELDS and not isinstance(value, str) else ""
+    :data:`crane.params.parameters.FIELDS` or of a beam's from ``BEAM_FIELDS`` (none for other names)."""
+    known = FIELDS.get(name) or BEAM_FIELDS.get(name)
+    unit = known[1] if known and not isinstance(value, str) else ""
     return f"# {name} = {header_value(value)}" + (f" {unit}" if unit else "")
+
+
+#: Most ``#`` lines a header may have, and the longest line [characters]: an export has one per
+#: parameter (17) and a title.
+MAX_HEADER_LINES = 500
+MAX_HEADER_LINE = 10_000
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 
 
 def read_header(path):
     """The ``# name = value [unit]`` lines of an exported CSV as {name: (value, unit)}.
 
-    A number with a unit comes back as float, one without as it was
-    written (int, float), a quoted string as the string; ``unit`` is ""
-    where none was written; anything else as the text. The title line is
-    skipped.
-    """
-    import ast
+    A number with a unit comes back as float, one without as it was written (int, float), a
+    quoted string as the string, ``True``/``False``/``None`` as themselves; ``unit`` is "" where
+    none was written. The first line may be the title (``# text``, no ``=``): it is skipped.
 
-    out = {}
-    with open(path, encoding="utf-8") as handle:
-        for line in handle:
-            if not line.startswith("#"):
+    Only what can be trusted is read; anything else raises
+    :class:`crane.params.errors.DataFileError` naming the file, the line and what to change:
+
+    - the file: a regular file (not a folder, pipe or device), UTF-8 text (a byte-order mark is
+      fine), no NUL byte (not an image or a spreadsheet);
+    - the structure: after the title, every ``#`` line is ``# name = value [unit]`` with a name
+      of letters, digits and ``_``; no name twice; at most :data:`MAX_HEADER_LINES` lines of
+      :data:`MAX_HEADER_LINE` characters; the header ends with a complete line and the time
+      series' column line follows (a file cut inside the header is refused, not read short);
+      when a parameter of :data:`crane.params.parameters.FIELDS` is there, all are;
+    - each value: finite (``nan``, ``inf``, ``1e999`` refused); a parameter of ``FIELDS`` or of
+      a beam (``BEAM_FIELDS``) in its SI unit exactly (``# c1 = 18`` with the unit missing is
+      refused: a cut line) and within :data:`crane.params.parameters.RANGES` (a beam's integer,
+      ``modes``, comes back as an int).
+    """
+    path = check_regular_file(path, max_bytes=None, what="exported CSV")
+    out, first_line = {}, {}
+    try:
+        handle = open(path, "rb")
+    except OSError as exc:
+        raise DataFileError(f"{path}: cannot read the exported CSV ({exc.strerror or exc})") from None
+    with handle:
+        number = 0
+        while True:
+            raw = handle.readline(MAX_HEADER_LINE + 2)
+            number += 1
+            where = f"{path}, line {number}"
+            if not raw:
+                if number == 1:
+                    raise DataFileError(f"{path}: the file is empty; export it again")
+                raise DataFileError(f"{where}: the file ends after its header, without the time series: "
+                                    "it is cut; export it again")
+            if not raw.startswith(b"#") and not (number == 1 and raw.startswith(b"\xef\xbb\xbf#")):
+                decode_text(raw, path, number)  # the column line: text too
                 break
+            if number > MAX_HEADER_LINES:
+                raise DataFileError(f"{where}: more than {MAX_HEADER_LINES} header lines; not an export "
+                                    "of the workbook")
+            if len(raw) > MAX_HEADER_LINE:
+                raise DataFileError(f"{where}: a header line longer than {MAX_HEADER_LINE} characters; "
+                                    "not an export of the workbook")
+            line = decode_text(raw, path, number)
+            if not line.endswith("\n"):
+                raise DataFileError(f"{where}: the file ends inside this header line: it is cut; export it again")
+            line = line.rstrip("\r\n")
+            if number == 1 and " = " not in line:
+                continue  # the title
             if " = " not in line:
-                continue
-            name, text = line[1:].strip().split(" = ", 1)
-            try:
-                out[name] = (ast.literal_eval(text), "")
-                continue
-            except (ValueError, SyntaxError):
-                pass
-            number, _, unit = text.partition(" ")
-            try:
-                out[name] = (float(number), unit)
-            except ValueError:
-                out[name] = (text, "")
+                raise DataFileError(f"{where}: not a '# name = value unit' line: {line[:60]!r}")
+            name, text = line[1:].split(" = ", 1)
+            name, text = name.strip(), text.strip()
+            if not _NAME.match(name):
+                raise DataFileError(f"{where}: {'no' if not name else 'a bad'} parameter name {name!r} before "
+                                    "' = '; write it as '# name = value unit'")
+            if name in out:
+                raise DataFileError(f"{where}: {name} is given twice (first on line {first_line[name]}); "
+                                    "keep one line per parameter")
+            out[name] = _header_value(name, text, where)
+            first_line[name] = number
+    present = [n for n in FIELDS if n in out]
+    if present:
+        missing = [n for n in FIELDS if n not in out]
+        if missing:
+            raise DataFileError(f"{path}: the header lacks the parameter(s) {', '.join(missing)}; "
+                                "it is incomplete (export it again)")
     return out
+
+
+def _short(text, n=40):
+    """``repr`` of a text for a message, at most about ``n`` characters."""
+    return repr(text if len(text) <= n else text[:n] + "...")
+
+
+def _header_value(name, text, where):
+    """(value, unit) of one header line, checked (see :func:`read_header`)."""
+    known = FIELDS.get(name) or BEAM_FIELDS.get(name)
+    if known:
+        unit = known[1]
+        number, _, written_unit = text.partition(" ")
+        written_unit = written_unit.strip()
+        if written_unit != unit:
+            got = f"unit {written_unit!r}" if written_unit else "no unit"
+            raise DataFileError(f"{where}: {name} needs its unit {unit!r}, got {got} in {_short(text)}; "
+                                f"write it as '# {name} = VALUE {unit}' (a line cut short?)")
+        try:
+            value = int(number) if name not in FIELDS and re.fullmatch(r"[-+]?\d{1,18}", number) else float(number)
+        except ValueError:
+            raise DataFileError(f"{where}: {name} is not a number: {_short(number)}") from None
+        low, high = RANGES[name]
+        if not math.isfinite(value) or not low <= value <= high:
+            raise DataFileError(f"{where}: {name} = {number} {unit} must be a finite number between "
+                                f"{low:g} and {high:g} {unit}")
+        return value, unit
+    try:
+        value = ast.literal_eval(text)
+    except (ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
+        value = None
+    else:
+        if isinstance(value, bool) or value is None or isinstance(value, str):
+            return value, ""
+        if isinstance(value, (int, float)) and abs(value) <= 1.7976931348623157e308 and math.isfinite(value):
+            return value, ""
+        if isinstance(value, (int, float)):
+            raise DataFileError(f"{where}: {name} must be a finite number, got {_short(text)}")
+        raise DataFileError(f"{where}: {name} must be a number, a quoted text, True, False or None, got {_short(text)}")
+    number, _, unit = text.partition(" ")
+    unit = unit.strip()
+    try:
+        value = float(number)
+    except ValueError:
+        raise DataFileError(f"{where}: {name} must be a number (with a unit), a quoted text, True, False or "
+                            f"None, got {_short(text)}") from None
+    if not math.isfinite(value):
+        raise DataFileError(f"{where}: {name} must be a finite number, got {_short(text)}")
+    if not unit or not unit.isprintable():
+        raise DataFileError(f"{where}: {name}: a bad unit in {_short(text)}")
+    return value, unit
 
 
 #: Formats an export button writes, with the savefig options of each.
@@ -193,23 +265,26 @@ def export_figure(fig, folder, stem, parameters, formats=("png", "pdf", "svg"), 
         The files written.
     """
     folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise CraneInputError(f"export: cannot make the folder {folder}: {exc.strerror or exc}; "
+                              "choose another folder (CRANE_EXPORT_DIR)") from None
     title = title or stem
-    written = []
     for fmt in formats:
         if fmt not in FIGURE_FORMATS:
             raise CraneInputError(f"unknown figure format {fmt!r}; valid: {', '.join(FIGURE_FORMATS)}")
-        path, handle = open_unique(folder, stem, f".{fmt}", binary=True)
-        with handle:
+    written = []
+    for fmt in formats:
+        def save(handle, fmt=fmt):
             fig.savefig(handle, format=fmt, metadata=figure_metadata(fmt, title, parameters),
                         bbox_inches="tight", **FIGURE_FORMATS[fmt])
-        written.append(path)
+        written.append(write_unique(folder, stem, f".{fmt}", save, binary=True))
     if frame is not None:
-        path, handle = open_unique(folder, stem, ".csv")
-        with handle:
+        def save_csv(handle):
             handle.write(f"# {title}\n")
             for name, value in parameters.items():
                 handle.write(header_line(name, value) + "\n")
             frame.to_csv(handle)
-        written.append(path)
+        written.append(write_unique(folder, stem, ".csv", save_csv))
     return written
