@@ -38,8 +38,16 @@ HTML = OUT / "html"
 SINGLE = OUT / "singlehtml"
 PDF = OUT / "crane-dynamics.pdf"
 CACHE = OUT / "jupyter_cache"
-#: docs/ notes in the book (the notebooks link to them)
+#: docs/ notes in the book beside the ones the notebooks link to (``../docs/NAME.md``)
 NOTES = ("model-notes.md", "beam.md")
+
+
+def notes():
+    """The docs/ notes in the book: :data:`NOTES` and every one a notebook links to."""
+    import re
+
+    linked = {m for path in notebooks() for m in re.findall(r"\.\./docs/([\w.-]+\.md)", path.read_text(encoding="utf-8"))}
+    return sorted(n for n in set(NOTES) | linked if (ROOT / "docs" / n).exists())
 #: What the executed outputs depend on beside the code cells: the package, its data, the lock.
 INPUT_GLOBS = ("crane/**/*.py", "crane/**/*.js", "crane/data/*", "constraints.txt", "requirements*.txt")
 
@@ -87,7 +95,7 @@ def stage():
         cell = {"cell_type": "markdown", "id": "crane-run-it", "metadata": {}, "source": run_note(path.name)}
         nb["cells"].insert(1, cell)
         put(f"notebooks/{path.name}", (json.dumps(nb, indent=1, ensure_ascii=False) + "\n").encode())
-    for name in NOTES:
+    for name in notes():
         put(f"docs/{name}", (ROOT / "docs" / name).read_bytes())
     for old in [p for p in SRC.rglob("*") if p.is_file()]:
         rel = old.relative_to(SRC).as_posix()
