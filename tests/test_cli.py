@@ -127,7 +127,7 @@ def test_the_benchmark_finds_the_notebooks(tmp_path):
     from crane.cli.bench import NOTEBOOKS, notebooks
 
     found = {p.name[:2] for p in NOTEBOOKS.glob("[0-9][0-9]_*.ipynb")}
-    assert {f"{k:02d}" for k in range(10)} <= found
+    assert {f"{k:02d}" for k in range(11)} <= found
     assert notebooks(tmp_path) is None
 
 
