@@ -15,7 +15,23 @@ def _picture(data):
     return Image.open(io.BytesIO(base64.b64decode(data["image/png"]))).convert("L")
 
 
-def test_explorer_display_carries_its_figure_beside_the_widget():
+@pytest.fixture
+def static_on(monkeypatch):
+    """Static pictures on, as in a kernel of the book build; off again afterwards."""
+    monkeypatch.delenv("CRANE_STATIC_FIGURES", raising=False)
+    static.enable()
+    yield
+    static.disable()
+
+
+@pytest.fixture
+def static_off(monkeypatch):
+    """A live kernel's state (JupyterLab, Voila): no extension, no environment variable."""
+    monkeypatch.delenv("CRANE_STATIC_FIGURES", raising=False)
+    static.disable()
+
+
+def test_explorer_display_carries_its_figure_beside_the_widget(static_on):
     from crane.notebook.motion import LiftingExplorer
 
     explorer = LiftingExplorer()
@@ -32,7 +48,36 @@ def test_explorer_display_carries_its_figure_beside_the_widget():
     assert np.abs(np.asarray(again, float) - np.asarray(picture, float)).mean() > 0.1
 
 
-def test_every_figure_inside_is_found_in_order():
+def test_live_display_renders_no_picture(static_off, monkeypatch):
+    """JupyterLab and Voila pay nothing for the pictures: no render, the VBox's own bundle."""
+    from crane.notebook.motion import LiftingExplorer
+
+    explorer = LiftingExplorer()
+
+    def render(*args, **kwargs):
+        raise AssertionError("a live display rendered a static picture")
+
+    monkeypatch.setattr(static, "figure_png", render)
+    bundle = explorer.widget._repr_mimebundle_()
+    data = bundle[0] if isinstance(bundle, tuple) else bundle  # (data, metadata) or data alone
+    assert WIDGET_VIEW in data and "image/png" not in data
+    assert not static.enabled()
+    for value, on in (("1", True), ("yes", True), ("0", False), ("", False), (" ", False)):
+        monkeypatch.setenv("CRANE_STATIC_FIGURES", value)
+        assert static.enabled() is on, value
+
+
+def test_every_explorer_is_a_figure_box():
+    """Every explorer displays a FigureBox (its figure inside it), also those that rebuild their box."""
+    from crane.notebook.beam import BeamExplorer
+    from crane.notebook.your_crane import CraneExplorer
+
+    for explorer in (BeamExplorer(), CraneExplorer()):
+        assert isinstance(explorer.widget, static.FigureBox), type(explorer).__name__
+        assert static.figures_in(explorer.widget) == [explorer.fig], type(explorer).__name__
+
+
+def test_every_figure_inside_is_found_in_order(static_on):
     import ipywidgets as W
     from matplotlib.figure import Figure
 
@@ -46,7 +91,7 @@ def test_every_figure_inside_is_found_in_order():
     assert "image/png" not in data and WIDGET_VIEW in data
 
 
-def test_ipympl_canvas_gets_a_print_resolution_picture_from_the_extension():
+def test_ipympl_canvas_gets_a_print_resolution_picture_from_the_extension(static_off):
     pytest.importorskip("ipympl")
     from IPython.core.formatters import DisplayFormatter
     from ipympl.backend_nbagg import Canvas
@@ -63,10 +108,12 @@ def test_ipympl_canvas_gets_a_print_resolution_picture_from_the_extension():
     before, _ = formatter.format(canvas)  # ipympl alone: a picture at screen resolution, if any
     assert "image/png" not in before or _picture(before).size[0] < 4 * static.STATIC_DPI
     static.load_ipython_extension(Shell())
+    assert static.enabled()  # the extension turns the explorers' pictures on too
     data, metadata = formatter.format(canvas)
     assert WIDGET_VIEW in data
     assert _picture(data).size == (4 * static.STATIC_DPI, 3 * static.STATIC_DPI)
     assert metadata["image/png"]["width"] == 400
+    static.disable()
 
 
 def test_static_dpi_from_the_environment(monkeypatch):

@@ -113,8 +113,9 @@ class CraneExplorer(LiveFigure):
             widget.observe(self._on_field, names="value")
         form = W.GridBox(list(self.fields.values()),
                          layout=W.Layout(grid_template_columns="repeat(3, 19.5em)", grid_gap="2px 6px"))
-        self._widget = W.VBox([self.preset, form, self.view, self.readout, self.export_bar.widget,
-                               W.HBox([self.summary_button, self.summary_status])])
+        # the superclass's box (a FigureBox: its figure as a picture for a viewer without a kernel)
+        self._widget.children = (self.preset, form, self.view, self.readout, self.export_bar.widget,
+                                 W.HBox([self.summary_button, self.summary_status]))
         self._load(preset)
 
     # -- state ------------------------------------------------------------------
