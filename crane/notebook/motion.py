@@ -152,7 +152,10 @@ class MotionExplorer(LiveFigure):
         (self.q3dot_line,) = self.ax_drum.plot([], [], color="C4", lw=1.5, label=r"$\dot q_3$")
         (self.q3_line,) = self.ax_q3.plot([], [], color="C5", lw=1.2, ls="-.", label="$q_3$")
 
-        self.ax_q1.set(xlabel=label("t"), ylabel=label("q1"))
+        self.ax_q1.set(ylabel=label("q1"))
+        # at the axis' end: centred, it sits where the rope-elongation panel's label runs up into it
+        # (tests/test_figure_labels.py)
+        self.ax_q1.set_xlabel(label("t"), loc="right")
         self.ax_q1.legend(loc="upper right", fontsize="small", ncols=2)
         self.ax_zoom.set(xlabel=label("t"), ylabel=label("q1"), xlim=(0, ZOOM_S),
                          title=f"first {ZOOM_S:g} s")

@@ -264,7 +264,9 @@ class StiffnessExplorer(LiveFigure):
             f, phi = self.modes[name]
             for bar, value in zip(self.bars[name], phi):
                 bar.set_height(value)
-            ax.set_title(f"{MODE_TITLES[name]}\n$f$ = {f:.2f} Hz", fontsize=9.5)
+            # "(load vs. m3)" on a line of its own: on one line the narrow panels' titles run into each other
+            title = MODE_TITLES[name].replace(" (", "\n(")
+            ax.set_title(f"{title}\n$f$ = {f:.2f} Hz", fontsize=9.5)
         ext_modes = mode_frequencies(p, variant="rope-loaded") if show_ext else None
         self.values = dict(c1=p.c1, c_ue=p.c_ue, q1_static=p.q1_static, f_st=p.f_st,
                            **{f"f_{n}": self.modes[n][0] for n in MODE_NAMES})
