@@ -69,7 +69,7 @@ html_theme_options = {
     "use_download_button": False,
     "use_fullscreen_button": False,
     "use_source_button": False,
-    "home_page_in_toc": True,
+    "home_page_in_toc": False,  # the sidebar's title leads to the contents
     "show_navbar_depth": 1,
     "navigation_with_keys": True,
 }

@@ -11,7 +11,9 @@ typeset every equation (SVG paths, vector in the PDF), every picture is loaded,
 a title page and a contents page are made, each chapter starts on a new page.
 A first print finds the page of each chapter (Chromium's PDF outline, read with
 pypdf); the second prints those numbers into the contents. Every
-page has its number at the foot ("n / total").
+page but the title page has its number at the foot ("n / total", the title page
+counted as page 1), from CSS page-margin boxes (``@page { @bottom-center }``,
+Chromium 131 and later): Chromium's own footer template would number every page.
 """
 from contextlib import contextmanager
 import functools
@@ -27,11 +29,8 @@ LOCAL_HOSTS = {"127.0.0.1", "localhost", "::1", "[::1]"}
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update",
                  "--disable-sync", "--disable-dev-shm-usage"]
-FOOTER = ("<div style='font-size:9px; width:100%; text-align:center; color:#555; "
-          "font-family:sans-serif'><span class='pageNumber'></span> / <span class='totalPages'></span></div>")
-PDF_OPTIONS = dict(format="A4", print_background=True, display_header_footer=True,
-                   header_template="<div></div>", footer_template=FOOTER,
-                   margin={"top": "16mm", "bottom": "18mm", "left": "15mm", "right": "15mm"})
+#: A4; the margins and the page numbers are the print style's (:data:`STYLE`, ``@page``).
+PDF_OPTIONS = dict(format="A4", print_background=True, display_header_footer=False, prefer_css_page_size=True)
 
 #: Title page (the index's title and text), contents (its toctree, on a page of its own, a page
 #: number for each entry), each chapter on a new page; returns the chapters' titles and anchors.
@@ -67,7 +66,12 @@ PREPARE = r"""
 """
 
 STYLE = r"""
-@page { size: A4; }
+@page {
+  size: A4; margin: 16mm 15mm 18mm 15mm;
+  @bottom-center { content: counter(page) " / " counter(pages); font-family: sans-serif; font-size: 9px;
+                   color: #555; }
+}
+@page :first { @bottom-center { content: none; } }
 .crane-title-page > h1 { display: block !important; font-size: 2.4em; margin-top: 35mm; }
 .onlyprint { display: none !important; }
 .crane-contents { break-before: page; }

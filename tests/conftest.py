@@ -56,3 +56,30 @@ def workbook(tmp_path_factory):
 
     return browser_support.copy_workbook(tmp_path_factory.mktemp("workbook"))
 
+
+
+def _book_asked_for(config):
+    """The book's tests run when asked for: ``-m`` naming ``book`` (``.ci/run``'s second step,
+    ``bash scripts/test.sh -m book``), ``tests/test_book.py`` named, or ``CRANE_BOOK_TESTS=1``."""
+    if os.environ.get("CRANE_BOOK_TESTS") == "1" or "book" in (config.option.markexpr or ""):
+        return True
+    return any("test_book" in str(arg) for arg in config.args)
+
+
+def pytest_collection_modifyitems(config, items):
+    """The whole suite leaves out the book's tests (building the book takes minutes: the notebooks
+    run again, the PDF is printed); ``.ci/run`` runs them after the suite, as a step of its own."""
+    if _book_asked_for(config):
+        return
+    book = [item for item in items if item.get_closest_marker("book")]
+    if book:
+        items[:] = [item for item in items if not item.get_closest_marker("book")]
+        config.hook.pytest_deselected(items=book)
+        config._crane_book_deselected = len(book)
+
+
+def pytest_terminal_summary(terminalreporter, config):
+    count = getattr(config, "_crane_book_deselected", 0)
+    if count:
+        terminalreporter.write_line(f"the book's {count} tests were left out: they run with "
+                                    f"`bash scripts/test.sh -m book` (.ci/run's second step)")

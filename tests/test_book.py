@@ -198,6 +198,11 @@ def test_book_pdf(book, expected):
         return texts[i]
 
     assert "Bridge crane dynamics" in text(0), text(0)[:200]
+    total = len(reader.pages)
+    # the title page unnumbered, every other page "n / total" at its foot (the title page is page 1)
+    assert not re.search(r"\b1 / %d\b" % total, text(0)), text(0)[-200:]
+    for i in (1, 2, total // 2, total - 1):
+        assert re.search(r"\b%d / %d\b" % (i + 1, total), text(i)), f"page {i + 1}: {text(i)[:200]}"
     contents = next((i for i in range(4) if "Contents" in text(i)), None)
     assert contents is not None, "no contents page"
     outline = {}
