@@ -10,7 +10,10 @@ recorded and any other host fails the print). Before printing: MathJax has
 typeset every equation (SVG paths, vector in the PDF), every picture is loaded,
 a title page and a contents page are made, each chapter starts on a new page.
 A first print finds the page of each chapter (Chromium's PDF outline, read with
-pypdf); the second prints those numbers into the contents. Every
+pypdf); the next prints those numbers into the contents, and the print is
+repeated until the outline of the last print has the pages its contents give
+(at most :data:`MAX_PRINTS`; Chromium can lay the same page out in two ways by
+turns, print after print, so that the third print is the one that holds). Every
 page but the title page has its number at the foot ("n / total", the title page
 counted as page 1), from CSS page-margin boxes (``@page { @bottom-center }``,
 Chromium 131 and later): Chromium's own footer template would number every page.
@@ -29,6 +32,8 @@ LOCAL_HOSTS = {"127.0.0.1", "localhost", "::1", "[::1]"}
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update",
                  "--disable-sync", "--disable-dev-shm-usage"]
+#: Prints at most, until the contents' page numbers are those of the print (two when the layout holds).
+MAX_PRINTS = 5
 #: A4; the margins and the page numbers are the print style's (:data:`STYLE`, ``@page``).
 PDF_OPTIONS = dict(format="A4", print_background=True, display_header_footer=False, prefer_css_page_size=True)
 
@@ -146,7 +151,8 @@ def chapter_pages(pdf_bytes, chapters):
 
 
 def print_book(index_html, pdf_path, executable=None):
-    """Print ``index_html`` (a singlehtml build) to ``pdf_path``; returns {pages, images, chapters, requests}."""
+    """Print ``index_html`` (a singlehtml build) to ``pdf_path``; returns {pages, images, prints, chapters,
+    requests}."""
     from playwright.sync_api import sync_playwright
     from pypdf import PdfReader
 
@@ -166,12 +172,27 @@ def print_book(index_html, pdf_path, executable=None):
             page.add_style_tag(content=STYLE)
             wait_ready(page)
             chapters = page.evaluate(PREPARE)
-            first = page.pdf(**PDF_OPTIONS, outline=True, tagged=True)
-            numbers = chapter_pages(first, chapters)
-            page.evaluate("""(numbers) => document.querySelectorAll('.crane-contents .crane-page')
-                               .forEach((el, i) => { el.textContent = numbers[i] == null ? '' : String(numbers[i]); })""",
-                          numbers)
+            page.evaluate("() => document.fonts.ready.then(() => null)")
             pdf = page.pdf(**PDF_OPTIONS, outline=True, tagged=True)
+            numbers, shown, seen = chapter_pages(pdf, chapters), None, []
+            # print again until the contents give the pages of the print they are in. Chromium lays a
+            # page out in one of two ways by turns, print after print, with nothing changed (a heading
+            # kept with what follows it goes to the next page, or not; seen in chapter 01): the next
+            # print is laid out as the one before the last, so the contents show that one's pages
+            for _ in range(MAX_PRINTS - 1):
+                seen.append(numbers)
+                if numbers == shown:
+                    break
+                shown = seen[-2] if len(seen) >= 2 else numbers
+                page.evaluate("""(numbers) => document.querySelectorAll('.crane-contents .crane-page')
+                                   .forEach((el, i) => { el.textContent = numbers[i] == null ? '' : String(numbers[i]); })""",
+                              shown)
+                pdf = page.pdf(**PDF_OPTIONS, outline=True, tagged=True)
+                numbers = chapter_pages(pdf, chapters)
+            prints = len(seen) + (numbers != shown)
+            if numbers != shown:
+                raise RuntimeError(f"the chapters' pages did not settle in {MAX_PRINTS} prints: the contents give "
+                                   f"{shown}, the print has {numbers}")
         finally:
             browser.close()
     outside = [u for u in requests if urlparse(u).scheme in ("http", "https", "ws", "wss")
@@ -183,5 +204,5 @@ def print_book(index_html, pdf_path, executable=None):
     tmp.write_bytes(pdf)
     tmp.replace(pdf_path)
     reader = PdfReader(io.BytesIO(pdf))
-    return {"pages": len(reader.pages), "images": sum(len(p.images) for p in reader.pages),
+    return {"pages": len(reader.pages), "images": sum(len(p.images) for p in reader.pages), "prints": prints,
             "chapters": [{**c, "page": n} for c, n in zip(chapters, numbers)], "requests": requests}

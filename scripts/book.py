@@ -13,8 +13,8 @@
 3. The same sources with Sphinx's ``singlehtml`` builder (the executed outputs
    come from the same cache) are printed by headless Chromium (Playwright's
    ``page.pdf``) into ``build/book/crane-dynamics.pdf``: a title page, the
-   contents with page numbers (a first print finds them, a second prints
-   them), a page number on every page, the equations as MathJax's vector
+   contents with page numbers (a first print finds them, the next prints
+   them, until they hold), a page number on every page but the title page, the equations as MathJax's vector
    paths, the figures as the pictures of the outputs (200 dpi), and the PDF's
    outline (bookmarks). It is printed again only when the pages changed.
 
@@ -192,7 +192,7 @@ def main():
         info = print_book(SINGLE / "index.html", PDF)
         pdf_stamp.write_text(pages + "\n")
         print(f"book: PDF in {time.perf_counter() - t:.0f} s: {PDF} ({info['pages']} pages, "
-              f"{info['images']} images)")
+              f"{info['images']} images, {info['prints']} prints)")
     built_stamp.write_text(built + "\n")
     print(f"book: done in {time.perf_counter() - t0:.0f} s")
 
