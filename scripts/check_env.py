@@ -69,7 +69,8 @@ def top_level(dist, name):
     """The importable top-level modules of a distribution."""
     text = dist.read_text("top_level.txt")
     if text:
-        mods = [m.strip() for m in text.split() if m.strip().isidentifier() and not m.startswith("_")]
+        # a name may hold a hyphen (sphinx-mathjax-offline): importlib finds it as it is
+        mods = [m.strip() for m in text.split() if m.strip().replace("-", "_").isidentifier() and not m.startswith("_")]
         if mods:
             return mods
     files = dist.files or []

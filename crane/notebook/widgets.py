@@ -19,6 +19,7 @@ from crane.analysis.motion import GROUND_SLIDERS, ground_sliders
 from crane.figures.exports import export_figure, parameter_stem
 from crane.figures.plotting import lecture_text
 from crane.notebook.figure_view import FigureView
+from crane.notebook.static import FigureBox
 
 
 @dataclass(frozen=True)
@@ -180,8 +181,8 @@ class LiveFigure:
         What the export bar saves.
     view : FigureView
         The figure on screen.
-    widget : ipywidgets.VBox
-        What the notebook displays.
+    widget : crane.notebook.static.FigureBox
+        What the notebook displays (a VBox whose display also carries a picture of the figure).
     """
 
     case = "lifting"
@@ -217,8 +218,9 @@ class LiveFigure:
                                          "this explorer started with", layout=W.Layout(width="7em"))
             self.reset_button.on_click(lambda _button: self.reset())
             rows[0] = W.HBox([rows[0], self.reset_button])
-        # the sliders right above the figure they drive; the readout below it
-        self._widget = W.VBox([W.VBox([*rows, self.notice]), self.view, self.readout,
+        # the sliders right above the figure they drive; the readout below it; displayed with a
+        # static picture of the figure for a viewer without a kernel (crane.notebook.static)
+        self._widget = FigureBox([W.VBox([*rows, self.notice]), self.view, self.readout,
                                self.export_bar.widget])
 
     @property
