@@ -89,8 +89,8 @@ def test_workbook_opens_the_copies(tmp_path):
     repo = tmp_path / "repo"
     for name in ("scripts", "notebooks"):
         shutil.copytree(ROOT / name, repo / name)
-    for name in ("requirements.txt", "requirements-test.txt", "constraints.txt", "pyproject.toml"):
-        shutil.copy(ROOT / name, repo / name)
+    for path in [*ROOT.glob("requirements*.txt"), ROOT / "constraints.txt", ROOT / "pyproject.toml"]:
+        shutil.copy(path, repo / path.name)  # every file the set-up's stamp is made of
     venv = tmp_path / "venv"
     (venv / "bin").mkdir(parents=True)
     shutil.copy(ROOT / ".venv" / "crane-setup.stamp", venv / "crane-setup.stamp")

@@ -405,12 +405,12 @@ function render({model, el}) {
   canvas.setAttribute('role', 'img');
   box.appendChild(canvas);
   box.style.position = 'relative';
-  const nav = navigation(model, box, canvas, () => scene);
   const note = document.createElement('div');
   note.className = 'crane-figure-note';
   note.style.cssText = `font: 12px ${FONT}; line-height: 1.3; color: #8a4b00; margin: 2px 0; white-space: normal;`;
   box.appendChild(note);
   el.appendChild(box);
+  const nav = navigation(model, box, el, canvas, () => scene);  // its buttons under the figure's box
   let unknownNote = '';
   function showNote() {
     const text = [model.get('notice') || '', unknownNote].filter(Boolean).join(' ');
@@ -494,14 +494,15 @@ function render({model, el}) {
 // dragged over an axes zooms into it, in "pan" a drag moves the view; a double-click (or the
 // home button) gives the explorer's own limits back. The kernel sets the limits (so sliders keep
 // the zoom and an export shows it) and sends the new scene; this only draws the rectangle.
-function navigation(model, box, canvas, currentScene) {
+function navigation(model, box, el, canvas, currentScene) {
   const bar = document.createElement('div');
   bar.className = 'crane-figure-tools';
   bar.style.cssText = `font: 12px ${FONT}; line-height: 1.2; display: flex; gap: 4px; margin: 2px 0;`;
   const rect = document.createElement('div');
   rect.style.cssText = 'position: absolute; border: 1px dashed #333; background: rgba(60,120,200,0.12); display: none; pointer-events: none;';
   box.appendChild(rect);
-  box.appendChild(bar);
+  // under the figure, outside its box: a tool, not part of the picture (nor of its height on screen)
+  el.appendChild(bar);
   let mode = '';
   const buttons = {};
   const setMode = m => {
