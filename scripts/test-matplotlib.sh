@@ -14,7 +14,8 @@ case $VERSION in ''|*[!0-9.]*) echo "test-matplotlib: a version such as 3.10.9, 
 export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 VENV=.venv-matplotlib-$VERSION
 LOCK=$VENV/constraints.txt
-if [ ! -x "$VENV/bin/python" ] || ! "$VENV/bin/python" -c "import matplotlib, sys; sys.exit(matplotlib.__version__ != '$VERSION')" 2>/dev/null; then
+# "ready" is written last: a set-up cut short (a kill, a full disk) is made again, never trusted
+if [ ! -f "$VENV/ready" ] || ! "$VENV/bin/python" -c "import matplotlib, sys; sys.exit(matplotlib.__version__ != '$VERSION')" 2>/dev/null; then
   rm -rf "$VENV"
   "${PYTHON:-python3}" -m venv "$VENV"
   # the lock with Matplotlib's line replaced: every other package as the suite passed with it
@@ -24,6 +25,7 @@ if [ ! -x "$VENV/bin/python" ] || ! "$VENV/bin/python" -c "import matplotlib, sy
   "$VENV/bin/python" -m pip install -q -r requirements-test.txt -c "$LOCK" >"$VENV/setup.log" 2>&1 \
     || { echo "test-matplotlib: pip failed (log: $VENV/setup.log)" >&2; exit 1; }
   "$VENV/bin/python" -m pip install -q --no-deps -e . >>"$VENV/setup.log" 2>&1
+  : >"$VENV/ready"
 fi
 echo "test-matplotlib: $("$VENV/bin/python" -c 'import matplotlib; print("matplotlib", matplotlib.__version__)')"
 if [ $# = 0 ]; then
