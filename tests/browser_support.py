@@ -595,7 +595,7 @@ LAB_SCREEN = {"width": 1366, "height": 768}
 LECTURE_SCREEN = {"width": 1280, "height": 720}
 THUMBNAIL_PX = (240, 160)   #: a figure smaller than this (w, h) [px] is a thumbnail
 BLANK_STD = 6.0             #: grey-level standard deviation below which a picture is blank
-LECTURE_TEXT_PX = 14.0      #: smallest text inside a figure on the lecture page [px]
+LECTURE_TEXT_PX = 18.0      #: smallest text inside a figure on the lecture page [px]: the page's body text
 
 #: Kernel-side probe appended to a notebook run by nbclient: every open figure (pyplot's and the live ones),
 #: its size in pixels and its smallest visible text in pixels (at the figure's dpi).
@@ -731,7 +731,9 @@ FIGURES_SCRIPT = r"""
     const tb = toolbar && getComputedStyle(toolbar).display !== 'none' ? rect(toolbar) : null;
     return {index: i, kind: canvas ? 'canvas' : 'image', rect: r,
             canvasPx: canvas ? [canvas.width, canvas.height] : [el.naturalWidth, el.naturalHeight],
-            cssScale: canvas ? r.width / (canvas.width / (window.devicePixelRatio || 1)) : r.width / (el.naturalWidth || 1),
+            // CSS pixels per pixel of the figure (a live figure's scene may be shown scaled: data-scene-width)
+            cssScale: el.dataset.sceneWidth ? r.width / Number(el.dataset.sceneWidth)
+                      : canvas ? r.width / (canvas.width / (window.devicePixelRatio || 1)) : r.width / (el.naturalWidth || 1),
             outputRight: outRect.right, outputOverflow: out ? out.scrollWidth - out.clientWidth : 0,
             sliders: spans, toolbarOverlapPx: tb ? overlap(tb, r) : 0};
   })};

@@ -1300,7 +1300,7 @@ def beam_lumped_gap_percent():
 
 
 CLAIMS["10"].append(C("nb10-06", "by less than 0.03 %", beam_lumped_gap_percent, op="<"))
-INPUTS["10"].append(Input("nb10-06", "eq. (1)'s 0.493 is $48/\\pi^4$", "eq. (1)'s factor"))
+INPUTS["10"].append(Input("nb10-06", "eq. (1)'s 0.493 agrees with $48/\\pi^4$", "eq. (1)'s factor"))
 
 
 # ==== claims of size in words, whose sentence quotes no claimed number =========================

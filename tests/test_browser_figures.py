@@ -12,8 +12,8 @@ as ``scripts/lecture.sh`` serves them. For each page the test asserts that
 - no figure is cut off at the right, each slider and the figure it drives fit
   on the screen together, no label is cut short, and the figure toolbar covers
   no part of the figure;
-- on the lecture page the smallest text inside a figure is at least 14 px on
-  screen;
+- on the lecture page the smallest text inside a figure is at least 18 px on
+  screen (the page's body text);
 - the browser console shows no error, and the page asks nothing from outside
   localhost (every request is recorded).
 

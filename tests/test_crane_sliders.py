@@ -129,7 +129,7 @@ def test_motion_explorers_at_the_extremes(name):
                 assert "could not update" in explorer.readout.value and "\n" not in str(error)
                 continue
             explorer.set(**dict(zip(names, corner)))
-            y = np.asarray(explorer.q1_line.get_ydata())
+            y = np.asarray(explorer.drawing.q1_line.get_ydata())
             assert y.size and np.all(np.isfinite(y)), (name, explorer.case, corner)
             s = explorer.result.summary
             assert math.isfinite(s.psi_girder) and s.psi_girder > 0.5 and abs(s.q1_max_m) < 1.0, (name, corner, s)
@@ -158,9 +158,9 @@ def test_factor_and_beam_explorers_start_at_the_crane(name):
     maps = MapExplorer(p, n=12)
     for key in ("lifting", "liftoff_rope"):
         maps.choice.value = key
-        x, y = maps.star.get_data()
+        x, y = maps.drawing.star.get_data()
         assert maps.spec.x[1] < x[0] < maps.spec.x[2] and maps.spec.y[1] < y[0] < maps.spec.y[2], (key, maps.spec)
-        assert "Table 1" not in maps.readout.value and maps.star.get_label() == "the crane"
+        assert "Table 1" not in maps.readout.value and maps.drawing.star.get_label() == "the crane"
 
 
 def test_table1_maps_and_speed_slider_unchanged():
@@ -169,3 +169,60 @@ def test_table1_maps_and_speed_slider_unchanged():
 
     assert all(spec.around(P0) == spec for spec in MAPS.values())
     assert SPEED_SLIDER.around(P0.v_diz, P0.v_diz, RANGES["v_diz"][0], SPEED_SLIDER.max) is SPEED_SLIDER
+
+
+# -- one registry -------------------------------------------------------------------------------
+
+def test_every_slider_table_is_taken_from_the_registry():
+    """The slider rules' five, the braking explorer's H and the widgets' table are the registry's entries."""
+    from crane.analysis.motion import HEIGHT_SLIDER
+    from crane.notebook.widgets import SLIDERS as SPECS
+    from crane.params.sliders import SLIDER_REGISTRY, VARIED_SLIDERS
+
+    assert list(SLIDERS) == list(VARIED_SLIDERS)
+    assert all(SLIDERS[n] is SLIDER_REGISTRY[n] for n in SLIDERS)
+    assert HEIGHT_SLIDER is SLIDER_REGISTRY["H"] and GROUND_SLIDERS["H"] is SLIDER_REGISTRY["H"]
+    assert all(SPECS[n] is SLIDER_REGISTRY[n] for n in SPECS) and list(SPECS) == [*VARIED_SLIDERS, "H", "dt"]
+    # what the workbook showed before the registry: the same ranges, steps and formats
+    assert (HEIGHT_SLIDER.min, HEIGHT_SLIDER.max, HEIGHT_SLIDER.step, HEIGHT_SLIDER.fmt) == (2.0, 15.0, 0.1, ".1f")
+    dt = SPECS["dt"]
+    assert (dt.label, dt.unit, dt.min, dt.max, dt.step, dt.to_si, dt.fmt) == ("RK4 step h", "ms", 0.1, 20.0, 0.1,
+                                                                              1e-3, ".1f")
+
+
+def test_the_explorers_sliders_are_the_registrys():
+    """Every explorer's own slider (01, 03, 08, 09) is on screen as its registry entry says, for Table 1."""
+    from crane.notebook.beam import SPAN_SLIDER, BeamExplorer
+    from crane.notebook.factor import SPEED_SLIDER, SpeedExplorer
+    from crane.notebook.forces import DAMPING_SLIDERS, DampingExplorer
+    from crane.notebook.structure import MassReductionExplorer, StiffnessExplorer
+    from crane.params.sliders import SLIDER_REGISTRY as REG
+
+    assert DAMPING_SLIDERS == {"zeta": REG["zeta"], "m1": REG["m1"]}
+    assert SPAN_SLIDER == REG["span"] and SPEED_SLIDER == REG["speed_codes"]
+    shown = {}
+    for explorer, names in ((MassReductionExplorer(), {"m_nk": "m_nk", "m_kol": "m_kol"}),
+                            (StiffnessExplorer(), {"L": "L", "I": "I", "d": "d", "rope_length": "rope_length"}),
+                            (DampingExplorer(), {"zeta": "zeta", "m1": "m1"}),
+                            (SpeedExplorer(), {"speed": "speed_codes"}),
+                            (BeamExplorer(), {"a_over_L": "a_over_L", "span": "span", "T": "T", "load": "load"})):
+        for key, name in names.items():
+            s = explorer.sliders[key]
+            shown[name] = (s.description, s.min, s.max, s.step, s.readout_format)
+    for name, seen in shown.items():
+        r = REG[name]
+        assert seen == (f"{r.label} [{r.unit}]", r.min, r.max, r.step, r.fmt), name
+
+
+def test_no_slider_is_written_out_beside_the_registry():
+    """Outside crane/params/sliders.py the package makes no Slider from its numbers: every module
+    takes its sliders from SLIDER_REGISTRY (or from a registry entry's ``around``)."""
+    import re
+    from pathlib import Path
+
+    package = Path(__file__).resolve().parent.parent / "crane"
+    written = [f"{path.relative_to(package.parent)}:{k}" for path in sorted(package.rglob("*.py"))
+               if path.name != "sliders.py"
+               for k, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+               if re.search(r"\bSlider(Spec)?\(", line)]
+    assert not written, f"sliders written out beside the registry: {written}"

@@ -127,3 +127,76 @@ def test_rk4_step_slider_is_logarithmic():
     assert any(abs(g - 1.0) < 1e-12 for g in grid) and any(abs(g - 10.0) < 1e-9 for g in grid)
     e._on_input(e._inputs.index(s), 5.0)  # a value from the figure's view is not clipped to the exponents
     assert s.value == pytest.approx(5.0) and e.h == pytest.approx(5e-3)
+
+
+KEYED = [c for c in explorers() if c.KEY_ROWS]
+
+
+@pytest.mark.parametrize("cls", KEYED, ids=lambda c: c.__name__)
+def test_the_key_numbers_beside_the_sliders_are_the_readouts_and_follow_them(cls):
+    """Beside the sliders (in the same box, right of them) the explorer repeats its readout's key
+    rows; each value there is the readout's, also after a slider moved."""
+    import re
+
+    explorer = cls()
+    box = explorer.widget.children[0]
+    assert explorer.key in box.children, "the key numbers are not beside the sliders"
+
+    def values():
+        key = explorer.key.value
+        shown = re.findall(r"<b>(.*?)</b></div>", key, flags=re.S)
+        assert len(shown) == len(cls.KEY_ROWS) and all(v.strip() for v in shown), key
+        plain = lambda html: " ".join(re.sub(r"<small>.*?</small>", "", html, flags=re.S).split())
+        readout = plain(explorer.readout.value)
+        for value in shown:
+            assert f"<b>{plain(value)}</b>" in readout, (value, readout)
+        return shown
+
+    values()
+    for slider in explorer.sliders.values():
+        if isinstance(slider, (W.FloatSlider, W.FloatLogSlider)):
+            low, high = slider_range(slider)
+            slider.value = high if slider.value != high else low
+            values()  # still the readout's
+
+
+def test_the_lifting_key_shows_psi_and_the_peak_of_the_result():
+    from crane.notebook.motion import LiftingExplorer
+
+    explorer = LiftingExplorer()
+    s = explorer.result.summary
+    assert f"ψ = <b>{s.psi_girder:.3f}</b>" in explorer.key.value
+    assert f"{s.q1_max_m * 1e3:.3f} mm" in explorer.key.value
+    explorer.sliders["T"].value = 4.5
+    s = explorer.result.summary
+    assert f"ψ = <b>{s.psi_girder:.3f}</b>" in explorer.key.value and f"{s.psi_girder:.3f}" != "1.473"
+
+
+def test_the_readout_table_keeps_its_columns_while_values_change():
+    """Fixed column widths: the label column cannot re-wrap when a value gets longer."""
+    from crane.notebook.widgets import readout_table
+
+    short = readout_table([("peak girder deflection q<sub>1,max</sub>", "1.9 mm")])
+    long = readout_table([("peak girder deflection q<sub>1,max</sub>", "1.911 mm at t = 0.023 s " * 4)])
+    for html in (short, long):
+        assert "table-layout:fixed" in html and "<col style='width:45%'>" in html
+
+
+def test_each_key_number_is_the_quantity_its_name_says():
+    """The key rows are picked by their place in the readout: each name beside the sliders must
+    sit on the row of that quantity (03's "lifting ψ" once showed b1's row)."""
+    from crane.notebook.forces import DampingExplorer, ForcesExplorer
+    from crane.notebook.motion import BrakingExplorer, LiftingExplorer
+    from crane.notebook.structure import MassReductionExplorer
+
+    damping = DampingExplorer()
+    assert f"lifting ψ: <b>{damping.psi_lifting:.3f}</b>" in damping.key.value
+    lifting = LiftingExplorer()
+    assert f"ψ = <b>{lifting.result.summary.psi_girder:.3f}</b>" in lifting.key.value
+    braking = BrakingExplorer()
+    assert f"ψ = <b>{braking.result.summary.psi_girder:.3f}</b>" in braking.key.value
+    mass = MassReductionExplorer()
+    assert f"ψ: <b>{mass.values['psi']:.3f}</b>" in mass.key.value
+    assert f"m<sub>1</sub>: <b>{mass.values['m1']:.1f} kg</b>" in mass.key.value
+    forces = ForcesExplorer()
+    assert f"{forces.values['F_din'] * 1e-3:.3f} kN" in forces.key.value

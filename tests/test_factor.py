@@ -11,6 +11,7 @@ import pytest  # noqa: E402
 from crane.analysis import factor as af  # noqa: E402
 from crane.notebook import factor as nf  # noqa: E402
 from crane.analysis import standards as st  # noqa: E402
+from crane.figures import claim_tables as ct  # noqa: E402
 from crane.params.errors import CraneInputError  # noqa: E402
 from crane.physics.liftoff import rope_factor_rigid_girder  # noqa: E402
 from crane.numerics.solvers import solve  # noqa: E402
@@ -140,14 +141,29 @@ def test_paper_claim_numbers(table1):
     assert n["sigma_static_model"] * n["psi_lifting"] == pytest.approx(80.64e6)
     assert n["sigma_theta_model"] == pytest.approx(1.15 * n["sigma_static_model"])
     assert n["hoisting_class"] == "HC4" and n["phi2_class"] == pytest.approx(1.2 + 0.68 * 0.14)
-    table = af.paper_claim_table(n)
+    table = ct.paper_claim_table(n)
     assert list(table.columns) == ["quantity", "paper", "this model", "note"]
     assert "1.115" in table.to_string() and "62.96 MPa" in table.to_string()
+    assert n["hoisting_class_range"] == (0.0, 0.15)
+    cells = "\n".join(table.to_numpy().ravel())
+    assert "static stress implied, σ/ϑ = 83.19/1.15" in cells and "δ < 0.15 m: HC4 (secondary transcription)" in cells
+
+
+def test_the_claim_tables_say_the_numbers_they_are_given(table1):
+    """No number of the paper is written into the tables: another ϑ or σ changes what they say."""
+    n = dict(af.paper_claim_numbers(table1), theta=1.25, sigma_standards=90.0e6, sigma_u=70.0e6,
+             hoisting_class_range=(0.15, 0.3))
+    claim = "\n".join(ct.paper_claim_table(n).to_numpy().ravel())
+    assert "σ/ϑ = 90.00/1.25" in claim and "ϑ = 1.25" in claim and "0.15 ≤ δ < 0.3 m" in claim
+    assert "1.15" not in claim.replace("0.15", "")
+    readings = "\n".join(ct.paper_readings(n).to_numpy().ravel())
+    assert "(σ/ϑ) = 70.00/72.34" in readings and "ψ = 1.25 − " in readings and "80.64" not in readings
+    assert ct.deflection_range_text(0.8, None) == "δ ≥ 0.8 m"
 
 
 def test_paper_readings_reading_c_is_consistent(table1):
     n = af.paper_claim_numbers(table1)
-    text = af.paper_readings(n).to_string()
+    text = ct.paper_readings(n).to_string()
     psi = n["psi_lifting"]
     sigma_q = (80.64 - 83.19 / 1.15) / (psi - 1)
     sigma_g = 83.19 / 1.15 - sigma_q
@@ -157,7 +173,7 @@ def test_paper_readings_reading_c_is_consistent(table1):
 
 
 def test_where_1_15_table():
-    table = af.where_1_15_table()
+    table = ct.where_1_15_table()
     why = st.where_1_15_comes_from()
     assert list(table["code"]) == list(st.CODES)
     assert list(table["where 1.15 comes from"]) == [why[c] for c in st.CODES]
@@ -165,7 +181,7 @@ def test_where_1_15_table():
 
 
 def test_table_html_does_not_truncate():
-    html = nf.table_html(af.where_1_15_table())
+    html = nf.table_html(ct.where_1_15_table())
     for text in st.where_1_15_comes_from().values():
         assert text.replace("→", "&rarr;")[:20] in html or text[:20] in html
     assert "..." not in html
@@ -202,7 +218,7 @@ def test_increment_norm_is_monotonic_and_invertible():
 
 def test_factor_bars(table1):
     bars = nf.FactorBars(table1)
-    heights = [b.get_y() + b.get_height() for b in bars.girder_bars]
+    heights = [b.get_y() + b.get_height() for b in bars.drawing.girder_bars]
     assert heights == pytest.approx(af.case_factors(table1)["psi_girder"].tolist(), abs=1e-12)
     assert "1.526" in bars.readout.value and "31.2 ms" in bars.readout.value
     case, values, params, frame = bars.describe()
@@ -213,13 +229,13 @@ def test_speed_explorer_markers_follow_the_slider(table1):
     e = nf.SpeedExplorer(table1)
     e.set(speed=0.3)
     table = st.dynamic_factors(0.3)
-    y = e.code_markers.get_ydata()
+    y = e.drawing.code_markers.get_ydata()
     want = [table.loc[(table["code"] == c) & (table["class"] == k), "factor"].item() for c, k in af.PLOTTED_CODES]
     assert np.allclose(y, want, atol=1e-12)
     lifting = solve(table1.varied(speed=0.3), "lifting").summary.psi_girder
-    assert e.model_markers["lifting"].get_ydata()[0] == pytest.approx(lifting, abs=1e-12)
+    assert e.drawing.model_markers["lifting"].get_ydata()[0] == pytest.approx(lifting, abs=1e-12)
     e.set(speed=1.0)
-    assert np.isnan(e.model_markers["liftoff_rope"].get_ydata()[0]) and "jerked off" in e.readout.value
+    assert np.isnan(e.drawing.model_markers["liftoff_rope"].get_ydata()[0]) and "jerked off" in e.readout.value
     e.set(speed=0.5)
     assert "slack" in e.readout.value
     assert len(e.update_times_ms) == 3   # one per slider move
@@ -241,11 +257,11 @@ def test_map_explorer_switches_maps(table1):
     for key in ("liftoff_girder", "braking", "lifting"):
         m.choice.value = key
         spec, s = af.factor_map(table1, key, n=12)
-        shown = m.mesh.get_array()
+        shown = m.drawing.mesh.get_array()
         truth = getattr(s, spec.quantity).T
         assert np.ma.getdata(shown).reshape(truth.shape)[np.isfinite(truth)] == pytest.approx(
             truth[np.isfinite(truth)], rel=1e-12)
-        assert m.cbar.ax.get_ylabel().startswith(nf.QUANTITY_LABELS[spec.quantity])
+        assert m.drawing.cbar.ax.get_ylabel().startswith(nf.QUANTITY_LABELS[spec.quantity])
     assert m.compute_ms == 0.0                 # "lifting" came from the cache
     m.cache = False
     m.choice.value = "braking"

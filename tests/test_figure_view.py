@@ -16,8 +16,9 @@ The browser side is tested in ``tests/test_browser_drag.py``.
 import numpy as np
 import pytest
 
+from crane.figures.mathtext import ACCENT, ITALIC, SUB, SUP, text_runs
 from crane.figures.plotting import live_figure
-from crane.figures.scene import ACCENT, ITALIC, SUB, SUP, figure_scene, text_runs
+from crane.figures.scene import figure_scene
 
 
 def floats(item):
@@ -64,7 +65,7 @@ def test_every_explorer_translates_completely(cls):
 
 def test_the_data_lines_are_where_matplotlib_puts_them(lifting):
     """q1(t) in the scene: its end points and its peak at matplotlib's pixels (to 0.01 px)."""
-    line = lifting.q1_line
+    line = lifting.drawing.q1_line
     fig = lifting.fig
     px = line.get_transform().transform(line.get_xydata())
     px[:, 1] = fig.bbox.height - px[:, 1]
@@ -89,7 +90,7 @@ def test_the_data_lines_are_where_matplotlib_puts_them(lifting):
 def test_the_peak_marker_shows_the_solved_peak(lifting):
     """The marker item sits at (t_peak, q1_max) of the result through the axes' transform."""
     s = lifting.result.summary
-    ax = lifting.ax_q1
+    ax = lifting.drawing.ax_q1
     x, y = ax.transData.transform((s.t_q1_max_s, s.q1_max_m * 1e3))
     markers = [floats(i)[0] for i in lifting.view.scene["items"] if i["k"] == "markers" and i["marker"] == "v"]
     assert any(np.allclose(m, (x, lifting.fig.bbox.height - y), atol=0.01) for m in markers)
@@ -102,7 +103,7 @@ def test_tick_labels_are_those_of_a_real_draw(lifting):
     fig.canvas.draw()
     texts = [(i["lines"][0][0][0] if i["lines"][0] else "", i["x"], i["y"])
              for i in scene["items"] if i["k"] == "text" and i["lines"] and i["lines"][0]]
-    for ax in (lifting.ax_q1, lifting.ax_S, lifting.ax_q3):
+    for ax in (lifting.drawing.ax_q1, lifting.drawing.ax_S, lifting.drawing.ax_q3):
         for label in [*ax.get_xticklabels(), *ax.get_yticklabels()]:
             x, y = label.get_transform().transform(label.get_position())
             is_x = label in ax.get_xticklabels()
@@ -152,6 +153,29 @@ def test_a_changed_legend_and_a_new_title_reach_the_scene():
     legends = [[i for i in s["items"] if i["k"] == "legend"][0]["entries"][0]["lines"] for s in (one, two)]
     assert legends == [[[["first", 0]]], [[["second", 0]]]]
     assert any(i["k"] == "text" and i["lines"] == [[["ψ = 1.473", 0]]] for i in two["items"])
+
+
+def test_a_best_legend_is_sent_where_matplotlib_puts_it_for_the_data_now():
+    """loc="best" moves with the data: the scene sends the box Matplotlib's own search chose
+    (upper left corner, no gap), and a new scene follows the data though the legend is unchanged."""
+    fig, ax = live_figure(1, 1, figsize=(4, 3))
+    (line,) = ax.plot([0, 1], [1, 0], label="falling")
+    ax.set(xlim=(0, 1), ylim=(0, 1))
+    legend = ax.legend(loc="best")
+
+    def sent():
+        item = [i for i in figure_scene(fig, cache)["items"] if i["k"] == "legend"][0]
+        box = legend.get_window_extent(fig.canvas.get_renderer())
+        return item, box
+
+    cache = {}
+    for ys in ([1, 0], [0, 1]):  # falling: the upper right is free; rising: the upper left
+        line.set_ydata(ys)
+        item, box = sent()
+        assert item["loc"] == 2 and item["borderaxespad"] == 0.0
+        x, y, w, h = item["anchor"]
+        assert (x, y) == pytest.approx((box.x0, fig.bbox.height - box.y1), abs=0.01)
+        assert (box.x0 > fig.bbox.width / 2) == (ys == [1, 0])
 
 
 def agg_pixels(fig):
@@ -340,7 +364,7 @@ def test_zoom_is_kept_while_the_sliders_move_and_home_gives_the_explorers_view_b
 
     explorer = LiftingExplorer()
     explorer.widget
-    view, ax, fig = explorer.view, explorer.ax_q1, explorer.fig
+    view, ax, fig = explorer.view, explorer.drawing.ax_q1, explorer.fig
     k = fig.axes.index(ax)
     assert view.scene["axes"][k] is not None
     view._on_view_msg(view, {"kind": "zoom", "axes": k, "box": zoom_box(ax, fig, (0.0, 0.05), (1.3, 2.0))}, [])
@@ -355,7 +379,7 @@ def test_zoom_is_kept_while_the_sliders_move_and_home_gives_the_explorers_view_b
     twin = LiftingExplorer()
     twin.widget
     twin.set(T=2.5).set(T=1.5)
-    assert (ax.get_xlim(), ax.get_ylim()) == (twin.ax_q1.get_xlim(), twin.ax_q1.get_ylim()) and view.zoomed == {}
+    assert (ax.get_xlim(), ax.get_ylim()) == (twin.drawing.ax_q1.get_xlim(), twin.drawing.ax_q1.get_ylim()) and view.zoomed == {}
     assert not view.ignored
 
 
@@ -364,7 +388,7 @@ def test_pan_moves_the_view_by_the_drag():
 
     explorer = LiftingExplorer()
     explorer.widget
-    view, ax, fig = explorer.view, explorer.ax_q1, explorer.fig
+    view, ax, fig = explorer.view, explorer.drawing.ax_q1, explorer.fig
     k = fig.axes.index(ax)
     x0, x1 = ax.get_xlim()
     per_px = (x1 - x0) / ax.bbox.width
@@ -381,7 +405,7 @@ def test_a_twin_axes_zooms_with_its_partner():
     explorer = LiftingExplorer()
     explorer.widget
     view, fig = explorer.view, explorer.fig
-    drum, travel = explorer.ax_drum, explorer.ax_q3
+    drum, travel = explorer.drawing.ax_drum, explorer.drawing.ax_q3
     k = fig.axes.index(drum)
     view._on_view_msg(view, {"kind": "zoom", "axes": k, "box": zoom_box(drum, fig, (0.0, 1.0), (0.0, 0.1))}, [])
     assert drum.get_xlim() == pytest.approx((0.0, 1.0)) and travel.get_xlim() == pytest.approx((0.0, 1.0))
@@ -402,3 +426,20 @@ def test_a_bad_navigation_message_is_ignored_and_counted(lifting, content, reaso
     lifting.view._on_view_msg(lifting.view, content, [])
     assert lifting.view.ignored[reason] == before + 1
     assert [(a.get_xlim(), a.get_ylim()) for a in lifting.fig.axes] == limits
+
+
+@pytest.mark.parametrize("lecture", [False, True], ids=["notebook", "lecture"])
+def test_the_lecture_page_gets_larger_figures_fitted_to_the_page(lecture, monkeypatch):
+    """On the lecture page an explorer's figure is LECTURE_FIGURE_SCALE times larger and its view
+    scales it to the page (``fit``); in a notebook it is shown at its own size, pixel for pixel."""
+    from crane.figures.plotting import LECTURE_FIGURE_SCALE, LECTURE_MIN_TEXT_PT
+    from crane.notebook.motion import LiftingExplorer
+
+    monkeypatch.setenv("CRANE_LECTURE", "1" if lecture else "0")
+    explorer = LiftingExplorer()
+    width, height = explorer.fig.get_size_inches()
+    scale = LECTURE_FIGURE_SCALE if lecture else (1.0, 1.0)
+    assert (width, height) == pytest.approx((8.8 * scale[0], 4.2 * scale[1]))
+    assert explorer.view.fit is lecture
+    (legend,) = explorer.fig.legends  # the deflection panel's, in a row under the title
+    assert (legend.texts[0].get_fontsize() >= LECTURE_MIN_TEXT_PT) is lecture

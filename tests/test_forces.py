@@ -186,7 +186,7 @@ def test_damping_explorer(tmp_path, table1):
     ex.set(zeta=0.02, m1=150.0)
     m1, c1, b1, zeta = ex.girder()
     x = free_decay(ex.t, 150.0, 2 * 0.02 * np.sqrt(c1 * 150.0), c1, table1.q1_static)
-    assert np.allclose(ex.lines["decay"].get_ydata(), x * 1e3)
+    assert np.allclose(ex.drawing.lines["decay"].get_ydata(), x * 1e3)
     assert ex.measurement.delta == pytest.approx(decrement_from_damping_ratio(0.02), rel=1e-5)
     assert abs(ex.b1_eq4 / b1 - 1) < 3e-4  # light damping: eq. (4) is fine
     assert len(ex.update_times_ms) == 2
@@ -203,14 +203,14 @@ def test_damping_explorer(tmp_path, table1):
 
 def test_girder_identity_explorer(table1):
     ex = nf.GirderIdentityExplorer()
-    before = ex.lines["paper"].get_ydata().copy()
-    rope_before = ex.lines["rope"].get_ydata().copy()
+    before = ex.drawing.lines["paper"].get_ydata().copy()
+    rope_before = ex.drawing.lines["rope"].get_ydata().copy()
     ex.set(rope_length=0.5)
-    assert np.allclose(ex.lines["paper"].get_ydata(), before, rtol=0, atol=1e-12)  # paper curve unchanged [mm]
-    assert np.max(np.abs(ex.lines["rope"].get_ydata() - rope_before)) > 0.01  # mm
+    assert np.allclose(ex.drawing.lines["paper"].get_ydata(), before, rtol=0, atol=1e-12)  # paper curve unchanged [mm]
+    assert np.max(np.abs(ex.drawing.lines["rope"].get_ydata() - rope_before)) > 0.01  # mm
     r = solve(table1.varied(rope_length=0.5), "lifting", variant="rope-loaded", t_end=2.0, dt=5e-4)
-    assert np.allclose(ex.lines["rope"].get_ydata(), r.x[0] * 1e3)
-    assert np.max(ex.lines["diff_paper"].get_ydata()) < 1e-11
+    assert np.allclose(ex.drawing.lines["rope"].get_ydata(), r.x[0] * 1e3)
+    assert np.max(ex.drawing.lines["diff_paper"].get_ydata()) < 1e-11
     _, values, params, frame = ex.describe()
     assert params["l"] == 0.5 and list(frame.columns)[0] == "q1_paper_m"
 
@@ -222,14 +222,14 @@ def test_forces_explorer(table1):
     ex.set(T=0.75, t_k=2.0, speed=0.3)
     p = table1.varied(T=0.75, t_k=2.0, speed=0.3)
     assert p.F_din == pytest.approx(0.3 / 0.75 * (250 + 10464.2857))
-    t, F = ex.lines["F_p"].get_data()
+    t, F = ex.drawing.lines["F_p"].get_data()
     assert np.allclose(F, drive_force(t, p.Q, p.F_din, 0.75) * 1e-3)
     r = solve(p, "lifting", t_end=3.0, dt=1e-3)
-    assert np.allclose(ex.lines["q3dot_lift"].get_ydata(), r.x[5])
+    assert np.allclose(ex.drawing.lines["q3dot_lift"].get_ydata(), r.x[5])
     assert ex.values["v_T_simulated"] == pytest.approx(q3dot_at(r, 0.75))
     rb = solve(p, "braking", t_end=max(8.0, 1.15 * drum_stop_estimate(p)), dt=1e-3)
     assert ex.values["stop_simulated"] == pytest.approx(rb.summary.drum_stop_s)
-    assert ex.lines["stop"].get_xdata()[0] == pytest.approx(rb.summary.drum_stop_s)
+    assert ex.drawing.lines["stop"].get_xdata()[0] == pytest.approx(rb.summary.drum_stop_s)
     case, values, params, frame = ex.describe()
     assert case == "forces" and values["T"] == (0.75, "s")
     assert json.dumps(params) and "lifting_q1_m" in frame.columns and "braking_q3_dot_m_s" in frame.columns

@@ -237,3 +237,19 @@ def test_the_exact_peak_is_found_between_the_samples(table1):
     assert abs(coarse.summary.t_q1_max_s - fine.t[np.argmax(fine.x[0])]) <= 1e-3 / 64
     # the rope force likewise
     assert coarse.summary.rope_force_max_N >= fine.rope_force.max() * (1 - 1e-12)
+
+
+def test_the_validators_name_the_parameter_and_what_is_allowed():
+    """The params layer's choice and array checks: the value back when good, one message when not."""
+    from crane.params.errors import check_array_in_range, check_choice
+
+    assert check_choice("case", "braking", ("lifting", "braking")) == "braking"
+    with pytest.raises(CraneInputError, match=r"^unknown case 'lowering'; valid: lifting, braking$"):
+        check_choice("case", "lowering", ("lifting", "braking"))
+    np.testing.assert_array_equal(check_array_in_range("speed", [0.0, 5.0], "m/s", 0.0, 5.0), [0.0, 5.0])
+    with pytest.raises(CraneInputError, match=r"^speed must be a finite number between 0 and 5 m/s, got 5.5 m/s$"):
+        check_array_in_range("speed", [1.0, 5.5], "m/s", 0.0, 5.0)
+    with pytest.raises(CraneInputError, match=r"^deflection must be a finite number >= 0 m, got nan m$"):
+        check_array_in_range("deflection", float("nan"), "m", 0.0, math.inf)
+    with pytest.raises(CraneInputError, match=r"^speed must be a finite number between 0 and 5 m/s, got 'fast'$"):
+        check_array_in_range("speed", "fast", "m/s", 0.0, 5.0)

@@ -142,30 +142,30 @@ def quiet_set(ex, **values):
 
 def test_lifting_explorer_physics(table1):
     with explorer(nm.LiftingExplorer) as ex:
-        base_q1 = np.array(ex.q1_line.get_ydata())
-        base_S = np.array(ex.S_line.get_ydata())
+        base_q1 = np.array(ex.drawing.q1_line.get_ydata())
+        base_S = np.array(ex.drawing.S_line.get_ydata())
         assert np.max(base_q1) == pytest.approx(1.9113, abs=2e-3)  # mm, sampled
         assert "1.911 mm" in ex.readout.value and "80.64 MPa" in ex.readout.value
 
         quiet_set(ex, rope_length=2.0)   # longer rope: softer, girder unchanged
-        assert np.allclose(ex.q1_line.get_ydata(), base_q1, rtol=1e-12, atol=0)
-        assert not np.allclose(ex.S_line.get_ydata(), base_S, rtol=1e-6)
+        assert np.allclose(ex.drawing.q1_line.get_ydata(), base_q1, rtol=1e-12, atol=0)
+        assert not np.allclose(ex.drawing.S_line.get_ydata(), base_S, rtol=1e-6)
         assert f"{table1.c_ue * 1.5 / 2.0 * 1e-5:.3f} kN/cm" in ex.readout.value
 
         quiet_set(ex, rope_length=1.5, T=0.75)   # shorter start: higher peak
         ref = solve(table1.varied(T=0.75), "lifting", t_end=default_t_end(table1, "lifting")).summary
-        assert np.max(ex.q1_line.get_ydata()) > np.max(base_q1) + 0.1
+        assert np.max(ex.drawing.q1_line.get_ydata()) > np.max(base_q1) + 0.1
         assert f"{ref.q1_max_m * 1e3:.3f} mm" in ex.readout.value
 
         quiet_set(ex, T=1.5, load=500.0)   # heavier: the static line moves up
-        assert ex.static_line.get_ydata()[0] == pytest.approx(500 * table1.g / table1.c1 * 1e3)
+        assert ex.drawing.static_line.get_ydata()[0] == pytest.approx(500 * table1.g / table1.c1 * 1e3)
 
         quiet_set(ex, load=250.0)
         ex.variant.value = "rope-loaded"
-        short = np.array(ex.q1_line.get_ydata())
+        short = np.array(ex.drawing.q1_line.get_ydata())
         with contextlib.redirect_stdout(io.StringIO()):
             ex.set(rope_length=0.5)
-        assert not np.allclose(ex.q1_line.get_ydata(), short, rtol=1e-4)
+        assert not np.allclose(ex.drawing.q1_line.get_ydata(), short, rtol=1e-4)
         case, values, params, frame = ex.describe()
         assert case == "lifting_rope-loaded" and params["variant"] == "rope-loaded"
         assert params["c_ue"] == pytest.approx(table1.c_ue * 3) and len(frame) == len(ex.result.t)
@@ -215,14 +215,14 @@ def test_unknown_slider_is_refused():
 
 def test_braking_explorer_marks_the_drum_stop(table1):
     with explorer(nm.BrakingExplorer) as ex:
-        first = ex.stop_lines[0].get_xdata()[0]
+        first = ex.drawing.stop_lines[0].get_xdata()[0]
         assert first == pytest.approx(solve(table1, "braking").summary.drum_stop_s, rel=1e-9)
         assert "1.421" in ex.readout.value and "56.76 MPa" in ex.readout.value
         quiet_set(ex, t_k=2.0)
         stop = solve(table1.varied(t_k=2.0), "braking", t_end=20.0).summary.drum_stop_s
-        assert ex.stop_lines[0].get_xdata()[0] == pytest.approx(stop, rel=1e-6)
-        assert ex.held_span.get_x() == pytest.approx(stop, rel=1e-6)
-        assert ex.ax_q1.get_xlim()[1] > stop
+        assert ex.drawing.stop_lines[0].get_xdata()[0] == pytest.approx(stop, rel=1e-6)
+        assert ex.drawing.held_spans[0].get_x() == pytest.approx(stop, rel=1e-6)
+        assert ex.drawing.ax_q1.get_xlim()[1] > stop
         assert f"{stop:.3f} s" in ex.readout.value
 
 
@@ -234,22 +234,24 @@ def test_rk4_explorer_stable_and_unstable():
             assert ex.error_m == pytest.approx(np.interp(1e-3, ex.steps, ex.errors), rel=1e-9)
             quiet_set(ex, dt=18.0)
             assert not ex.stable and "unstable" in ex.readout.value
-            assert ex.status_text.get_text() == "unstable"
-            lo, hi = ex.ax_t.get_ylim()
-            y = np.asarray(ex.rk4_line.get_ydata())
+            assert ex.drawing.status_text.get_text() == "unstable"
+            lo, hi = ex.drawing.ax_t.get_ylim()
+            y = np.asarray(ex.drawing.rk4_line.get_ydata())
             assert np.nanmax(np.abs(y)) <= 6 * (hi - lo) + abs(hi)  # clipped, drawable
             quiet_set(ex, dt=0.1)
             assert ex.stable and ex.error_m < 1e-12
 
 
 @pytest.mark.parametrize("cls, name, values", [
-    ("LiftingExplorer", "T", [1.3, 1.1, 0.9, 0.7, 0.5, 0.3, 0.9, 2.0, 3.0, 4.0]),
+    ("LiftingExplorer", "T", [1.3, 1.1, 0.9, 0.7, 0.5, 0.3, 0.1, 0.9, 2.0, 3.0, 4.0, 4.5, 5.0]),
     ("LiftingExplorer", "load", [300.0, 400.0, 100.0, 50.0, 800.0]),
     ("LiftingExplorer", "speed", [0.3, 0.05, 0.5]),
     ("BrakingExplorer", "t_k", [0.5, 2.0, 3.0, 0.3]),
 ])
 def test_sticky_axes_never_clip_the_current_curves(cls, name, values):
-    """The frame may stay while a slider moves (for blitting), but never cuts a curve."""
+    """The frame may stay while a slider moves (for blitting), but never cuts a curve, neither
+    the current run's nor the grey reference's (Table 1's curve, for comparison: 06 at T = 4.5 s
+    kept its 1.911 mm peak off the top)."""
     explorer = getattr(nm, cls)()
     for value in values:
         explorer.set(**{name: value})
@@ -257,7 +259,7 @@ def test_sticky_axes_never_clip_the_current_curves(cls, name, values):
             lo, hi = ax.get_ylim()
             for line in ax.get_lines():
                 x, y = np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)
-                if y.size < 3 or line.get_color() == "0.65":  # the grey Table-1 curve may leave
+                if y.size < 3:
                     continue
                 shown = (x >= ax.get_xlim()[0]) & (x <= ax.get_xlim()[1]) & np.isfinite(y)
                 edge = 0.01 * (hi - lo)  # a curve touching the frame looks cut by it
@@ -346,10 +348,10 @@ def test_braking_explorer_default_floor_at_every_slider_extreme(table1):
         text = ex.readout.value
         assert ("below the ground by 0.322 m: raise H to at least 2.4 m, or shorten t<sub>k</sub> to 1.20 s, "
                 "or lower the speed to 0.08 m/s, or shorten the rope to 1.15 m (any one of these)") in text
-        q1 = np.array(ex.q1_line.get_ydata())
+        q1 = np.array(ex.drawing.q1_line.get_ydata())
         quiet_set(ex, H=2.4)  # the floor is geometry: the curves stay
         assert "below the ground" not in ex.readout.value
-        assert np.array_equal(ex.q1_line.get_ydata(), q1)
+        assert np.array_equal(ex.drawing.q1_line.get_ydata(), q1)
         case, values, params, _ = ex.describe()
         assert values["H"] == (2.4, "m") and params["H"] == 2.4 and params["t_k"] == 2.0
 
@@ -370,13 +372,13 @@ def test_drum_speed_panel_plots_q3_dot_whose_early_ripple_is_the_girders(table1)
     """The lifting explorer's drum-speed panel plots q̇3 (its label), and what 06's text says of it
     holds: in the paper's kinematics m3's velocity v3 = q̇3 − q̇1 rises without a ripple over the
     first 0.2 s, while q̇3 has one (it carries q̇1), and q̇3 is zero where the braking drum stops."""
-    from crane.figures.plotting import LABELS
+    from crane.figures.plotting import LABELS, axis_label
     from crane.notebook.motion import BrakingExplorer, LiftingExplorer
 
     ex = LiftingExplorer(table1)
     r = ex.result
-    assert np.allclose(ex.q3dot_line.get_ydata(), r.x[5])
-    assert ex.ax_drum.get_ylabel() == LABELS["q3_dot"] and r"\dot q_3" in LABELS["q3_dot"]
+    assert np.allclose(ex.drawing.q3dot_line.get_ydata(), r.x[5])
+    assert ex.drawing.ax_drum.get_ylabel() == axis_label("q3_dot", two_lines=True) and r"\dot q_3" in LABELS["q3_dot"]
     early = r.t < 0.2
     v3 = (r.x[5] - r.x[3])[early]
     assert np.all(np.diff(v3) > 0)                       # m3 speeds up smoothly

@@ -423,3 +423,21 @@ def test_math_of_the_paper_speed_in_other_units():
     # 0.14 m/s = 8.4 m/min = 27.56 ft/min; the tests above rely on these.
     assert 0.14 * 60 == pytest.approx(8.4)
     assert math.isclose(0.14 / 0.00508, 27.5590551, rel_tol=1e-8)
+
+
+def test_the_standards_page_says_what_the_table_gives():
+    """docs/standards.md's numbers of "Where 1.15 can come from" are those the table computes."""
+    page = (Path(std.__file__).resolve().parents[2] / "docs" / "standards.md").read_text(encoding="utf-8")
+    why = std.where_1_15_comes_from()
+    table = std.dynamic_factors(std.PAPER_HOISTING_SPEED)
+    for code, shown in ((std.EN_13001, ("0.147 m/s", "0.588 m/s", "1.1476")),
+                        (std.FEM_1001, ("0.250 m/s", "0.500 m/s", "1.084")),
+                        (std.CMAA_70, ("30.0 ft/min", "0.152 m/s", "27.56 ft/min")),
+                        (std.DIN_15018, ("22.7 m/min", "0.379 m/s"))):
+        for text in shown:
+            assert text in why[code], (code, text)
+            assert text.replace(".250", ".25").replace(".500", ".5").replace("30.0 ", "30 ") in page, (code, text)
+    en = table[table["code"] == std.EN_13001]["factor"]
+    din = table[table["code"] == std.DIN_15018]["factor"]
+    assert f"HC1–HC4 (HD1) {en.min():.3f}–{en.max():.3f}" in page
+    assert f"H1–H4\n{din.min():.3f}–{din.max():.3f}" in page or f"H1–H4 {din.min():.3f}–{din.max():.3f}" in page

@@ -106,15 +106,15 @@ def _numbers(html):
 def test_mass_explorer_heavier_trolley_lowers_the_frequency_by_the_root_of_the_mass_ratio(p):
     ex = NX.MassReductionExplorer()
     assert ex.values["m1"] == pytest.approx(p.m1, rel=1e-5)        # default reproduces Table 1
-    f0, m1_0 = ex.marker.get_ydata()[0], 0.493 * ex.sliders["m_nk"].value
+    f0, m1_0 = ex.drawing.marker.get_ydata()[0], 0.493 * ex.sliders["m_nk"].value
     ex.set(m_kol=225.0)
     m1 = m1_0 + 225.0
-    assert ex.marker.get_xdata()[0] == pytest.approx(m1)
-    assert ex.marker.get_ydata()[0] == pytest.approx(f0 * np.sqrt(m1_0 / m1), rel=1e-12)
-    assert ex.marker.get_ydata()[0] == pytest.approx(np.sqrt(p.c1 / m1) / (2 * np.pi))
+    assert ex.drawing.marker.get_xdata()[0] == pytest.approx(m1)
+    assert ex.drawing.marker.get_ydata()[0] == pytest.approx(f0 * np.sqrt(m1_0 / m1), rel=1e-12)
+    assert ex.drawing.marker.get_ydata()[0] == pytest.approx(np.sqrt(p.c1 / m1) / (2 * np.pi))
     # the plotted curve is the paper's model solved independently
     independent = solve(p.with_values(m1=m1), "lifting", t_end=0.5, dt=5e-4)
-    np.testing.assert_allclose(ex.line.get_ydata(), independent.x[0] * 1e3, rtol=1e-10)
+    np.testing.assert_allclose(ex.drawing.line.get_ydata(), independent.x[0] * 1e3, rtol=1e-10)
     shown = _numbers(ex.readout.value)
     assert shown[0] == pytest.approx(m1, abs=0.05) and shown[-1] == pytest.approx(independent.summary.psi_girder,
                                                                                  abs=5e-4)
@@ -142,7 +142,7 @@ def test_stiffness_explorer_physics(p):
     f_girder, f_rope = ex.values["f_girder"], ex.values["f_rope"]
     ex.set(L=10.0)                                     # doubling the span: c1 / 8
     assert ex.values["c1"] == pytest.approx(p.c1 / 8)
-    assert ex.markers["girder"].get_ydata()[0] == pytest.approx(f_girder / np.sqrt(8))
+    assert ex.drawing.markers["girder"].get_ydata()[0] == pytest.approx(f_girder / np.sqrt(8))
     assert ex.values["f_rope"] == pytest.approx(f_rope)  # the rope mode ignores the girder
     ex.set(L=5.0, rope_length=1.0)
     f_st_1 = ex.values["f_st"]
@@ -151,10 +151,10 @@ def test_stiffness_explorer_physics(p):
     assert ex.values["f_st"] == pytest.approx(2 * f_st_1)
     assert ex.values["f_girder"] == pytest.approx(f_girder, rel=1e-12)
     assert ex.values["f_rigid"] == 0.0
-    heights = [b.get_height() for b in ex.bars["girder"]]
+    heights = [b.get_height() for b in ex.drawing.bars["girder"]]
     np.testing.assert_allclose(heights, [1.0, 0.0, 1.0], atol=1e-9)
     ex.set(extension=True)
-    assert ex.ext_lines["girder"].get_visible()
+    assert ex.drawing.ext_lines["girder"].get_visible()
     assert "rope-loaded extension" in ex.readout.value
 
 

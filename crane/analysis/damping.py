@@ -10,9 +10,10 @@ No plotting here; the explorer is :class:`crane.notebook.forces.DampingExplorer`
 import numpy as np
 
 from crane.numerics.solvers import solve
+from crane.params.errors import check_choice
 from crane.physics.decay import decrement_from_damping_ratio
 from crane.physics.formulas import damping_ratio, log_decrement
-from crane.physics.model import CASES, check_choice
+from crane.physics.model import CASES
 
 
 def with_girder_damping(params, zeta, m1=None):

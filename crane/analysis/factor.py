@@ -11,8 +11,8 @@
   (:func:`standards_over_speed`: EN 13001-2 HC1-HC4 under HD1, FEM 1.001
   bridge cranes, CMAA 70, DIN 15018-1 H1-H4; :mod:`crane.analysis.standards`),
   and how steeply each rises (:func:`curve_slopes`).
-- The paper's claim in numbers: :func:`paper_claim_numbers`,
-  :func:`paper_claim_table`, :func:`paper_readings`, :func:`where_1_15_table`.
+- The paper's claim in numbers: :func:`paper_claim_numbers` (SI); the tables that
+  put them into words are :mod:`crane.figures.claim_tables`.
 - The sweep maps (:data:`MAPS`, :func:`factor_map`, :func:`map_values`) of
   :mod:`crane.numerics.sweeps`.
 
@@ -35,7 +35,7 @@ from crane.numerics.solvers import solve
 from crane.numerics.sweeps import sweep
 from crane.params.errors import CraneInputError
 from crane.params.parameters import SLIDERS, CraneParameters, crane_sliders
-from crane.params.units import MM, MPA
+from crane.params.units import MM
 from crane.physics.formulas import damping_ratio
 from crane.physics.liftoff import rope_factor_rigid_girder
 
@@ -454,8 +454,21 @@ def paper_claim_numbers(params=None):
         ``deflection`` [m] and ``hoisting_class`` (EN 13001-2, from it) with
         ``phi2_class`` at the paper's speed; ``standards_at_speed`` (the
         :func:`crane.analysis.standards.dynamic_factors` table at v);
-        ``excess_reading_c`` = σ_u − σ/ϑ and ``deficit_reading_b`` = σ − σ_u [Pa]
-        for :func:`paper_readings`.
+        ``hoisting_class_range`` (the class's deflection bounds [m], None above: none);
+        ``excess_reading_c`` = σ_u − σ/ϑ and ``deficit_reading_b`` = σ − σ_u [Pa], and
+        reading C's ``sigma_q_reading_c`` = (σ_u − σ/ϑ)/(ψ − 1) and ``sigma_g_reading_c``
+        = σ/ϑ − σ_Q [Pa] (the load's and the own weight's static stress the model's ψ
+        would need: a what-if), for :func:`crane.figures.claim_tables.paper_readings`.
+
+    Notes
+    -----
+    The paper's three stresses, read three ways (σ_g a stress from the girder's own
+    weight, not amplified; σ_Q the static stress of the load; the paper gives neither):
+    A: σ = ϑ σ_st, σ_u = ψ σ_st: ψ = σ_u ϑ/σ = 1.115.
+    B: ϑ multiplies the load only, σ = σ_g + ϑ σ_Q, σ_u = σ_g + ψ σ_Q:
+    ψ = ϑ − (σ − σ_u)/σ_Q < ϑ for every σ_Q > 0.
+    C: σ/ϑ = σ_g + σ_Q, σ_u = σ_g + ψ σ_Q: ψ = 1 + (σ_u − σ/ϑ)/σ_Q; the
+    model's ψ would need σ_Q = (σ_u − σ/ϑ)/(ψ − 1) (a what-if, not a finding).
     """
     p = params or CraneParameters.from_table1()
     cmp = paper_stress_comparison(p)
@@ -464,6 +477,9 @@ def paper_claim_numbers(params=None):
     sigma_static = SIGMA_STANDARDS_PAPER / theta
     delta = characteristic_deflection(p)
     hc = st.hoisting_class_from_deflection(delta)
+    hc_row = next(r for r in st.load_standards() if r.code == st.EN_13001 and r.cls == hc)
+    excess = SIGMA_LIFTING_PAPER - sigma_static
+    sigma_q = excess / (cmp["psi_lifting"] - 1.0)
     return {
         "sigma_u": SIGMA_LIFTING_PAPER, "sigma_k": SIGMA_BRAKING_PAPER,
         "sigma_standards": SIGMA_STANDARDS_PAPER, "theta": theta,
@@ -484,122 +500,14 @@ def paper_claim_numbers(params=None):
         "sigma_theta_model": theta * SIGMA_LIFTING_PAPER / cmp["psi_lifting"],
         "step": lifting_step_estimate(p),
         "deflection": delta, "hoisting_class": hc,
+        "hoisting_class_range": (hc_row.deflection_min_m, hc_row.deflection_max_m),
         "phi2_class": float(st.en13001_phi2(p.v_diz, hc)),
         "standards_at_speed": st.dynamic_factors(p.v_diz),
-        "excess_reading_c": SIGMA_LIFTING_PAPER - sigma_static,
+        "excess_reading_c": excess,
+        "sigma_q_reading_c": sigma_q, "sigma_g_reading_c": sigma_static - sigma_q,
         "deficit_reading_b": SIGMA_STANDARDS_PAPER - SIGMA_LIFTING_PAPER,
         "speed": p.v_diz,
     }
-
-
-def paper_claim_table(numbers):
-    """The paper's claim beside the model, as a table to show (strings).
-
-    Parameters
-    ----------
-    numbers : dict
-        From :func:`paper_claim_numbers`.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns ``quantity``, ``paper``, ``this model``, ``note``.
-    """
-    n = numbers
-    f3 = "{:.3f}".format
-    mpa = (lambda x: f"{x * MPA:.2f} MPa")
-    rows = [
-        ("stress, start of lifting σ_u", mpa(n["sigma_u"]), mpa(n["sigma_u"]),
-         "the model's stress scale is calibrated here (σ ∝ q1): put in, not predicted"),
-        ("stress by the standards, ϑ = 1.15", mpa(n["sigma_standards"]), "–", "paper: BAS ISO 9374-5, EN 1993-1-1"),
-        ("σ_u below the standards' value, 1 − σ_u/σ", f"{100 * n['margin']:.2f} %", "–", "the paper's conclusion"),
-        ("static stress implied, σ/ϑ = 83.19/1.15", mpa(n["sigma_static_implied"]), "–",
-         "if ϑ multiplies the whole stress"),
-        ("dynamic factor implied, σ_u/(σ/ϑ)", f3(n["psi_paper_implied"]),
-         f"{f3(n['psi_lifting'])} (girder ψ, load hanging)",
-         "the paper's lifting case: the load hangs, the drive steps by F_din at t = 0"),
-        ("  … from a step of F_din on the girder, ζ = " + f"{n['step']['zeta']:.2f}", "–",
-         f"1 + {n['step']['step_ratio']:.3f} × {n['step']['overshoot']:.3f} = {f3(n['step']['psi'])}",
-         "ψ ≈ 1 + (F_din/Q)(1 + e^(−πζ/√(1−ζ²)))"),
-        ("lift-off, speed drive: girder ψ / rope ψ_rope", "–",
-         f"{f3(n['psi_liftoff_speed'])} / {f3(n['psi_rope_liftoff_speed'])}",
-         f"the case the codes' factor is made for (rigid girder, no damping: {f3(n['psi_rope_rigid_girder'])})"),
-        ("lift-off, force drive: girder ψ / rope ψ_rope", "–",
-         f"{f3(n['psi_liftoff_force'])} / {f3(n['psi_rope_liftoff_force'])}", "drive force of eq. (5) from rest"),
-        ("braking while lowering: girder ψ", "–", f3(n["psi_braking"]), "the small step F_k − m2 g"),
-        ("stress, braking σ_k", mpa(n["sigma_k"]), mpa(n["sigma_k_model"]), "on the scale calibrated at σ_u"),
-        ("ratio lifting/braking, σ_u/σ_k", f3(n["ratio_paper"]), f3(n["ratio_model"]),
-         "a ratio of peaks if stress ∝ q1"),
-        ("static stress of the load, σ_u/ψ", "–", mpa(n["sigma_static_model"]),
-         "on the calibrated scale; the paper implies 72.34 MPa"),
-        ("ϑ × that static stress, 1.15 σ_u/ψ", "–", mpa(n["sigma_theta_model"]),
-         "what 1.15 would allow if ψ were the model's: below σ_u"),
-        (f"EN 13001-2 class from δ = m2 g(1/c1 + 1/c_ue) = {n['deflection'] * MM:.2f} mm", "–",
-         f"{n['hoisting_class']}: φ2 = {n['phi2_class']:.3f} at {n['speed']:.2f} m/s",
-         "δ < 0.15 m: HC4 (secondary transcription)"),
-    ]
-    return pd.DataFrame(rows, columns=["quantity", "paper", "this model", "note"])
-
-
-def paper_readings(numbers):
-    """What the paper's three stresses imply for its dynamic factor, by reading.
-
-    σ_g is a stress from the girder's own weight (not amplified), σ_Q the
-    static stress of the load. The paper gives neither.
-
-    Parameters
-    ----------
-    numbers : dict
-        From :func:`paper_claim_numbers`.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns ``reading``, ``assumption``, ``factor on the load``.
-
-    Notes
-    -----
-    A: σ = ϑ σ_st, σ_u = ψ σ_st: ψ = σ_u ϑ/σ = 1.115.
-    B: ϑ multiplies the load only, σ = σ_g + ϑ σ_Q, σ_u = σ_g + ψ σ_Q:
-    ψ = ϑ − (σ − σ_u)/σ_Q < ϑ for every σ_Q > 0.
-    C: σ/ϑ = σ_g + σ_Q, σ_u = σ_g + ψ σ_Q: ψ = 1 + (σ_u − σ/ϑ)/σ_Q; the
-    model's ψ would need σ_Q = (σ_u − σ/ϑ)/(ψ − 1) (a what-if, not a finding).
-    """
-    n = numbers
-    excess, deficit = n["excess_reading_c"] * MPA, n["deficit_reading_b"] * MPA
-    psi = n["psi_lifting"]
-    sigma_q = excess / (psi - 1.0)
-    sigma_g = n["sigma_static_implied"] * MPA - sigma_q
-    rows = [
-        ("A", "ϑ multiplies the whole stress; no own weight",
-         f"ψ = σ_u/(σ/ϑ) = 80.64/{n['sigma_static_implied'] * MPA:.2f} = {n['psi_paper_implied']:.3f}"),
-        ("B", "ϑ multiplies the load only: σ = σ_g + ϑσ_Q",
-         f"ψ = 1.15 − {deficit:.2f} MPa/σ_Q: below 1.15 for any σ_Q"),
-        ("C", "σ/ϑ = σ_g + σ_Q is the static total",
-         f"ψ = 1 + {excess:.2f} MPa/σ_Q; our ψ = {psi:.3f} would need σ_Q = {sigma_q:.2f} MPa, "
-         f"σ_g = {sigma_g:.2f} MPa (a what-if)"),
-    ]
-    return pd.DataFrame(rows, columns=["reading", "assumption", "factor on the load"])
-
-
-def where_1_15_table(speed=st.PAPER_HOISTING_SPEED):
-    """Where a factor of 1.15 comes from in each code (:func:`crane.analysis.standards.where_1_15_comes_from`).
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns ``code``, ``factor at v`` (the code's classes at ``speed``
-        [m/s], from :func:`crane.analysis.standards.dynamic_factors`), ``where 1.15
-        comes from``.
-    """
-    why = st.where_1_15_comes_from(speed=speed)
-    table = st.dynamic_factors(speed)
-    rows = []
-    for code, text in why.items():
-        mine = table[table["code"] == code]
-        values = ", ".join(f"{c} {f:.3f}" for c, f in zip(mine["class"], mine["factor"]))
-        rows.append((code, values, text))
-    return pd.DataFrame(rows, columns=["code", f"factor at {speed:g} m/s", "where 1.15 comes from"])
 
 
 # -- maps ----------------------------------------------------------------------------

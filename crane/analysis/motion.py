@@ -19,7 +19,8 @@ import numpy as np
 
 from crane.analysis.stress import SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER, stress
 from crane.numerics.solvers import default_t_end, solve
-from crane.params.parameters import RANGES, SLIDERS, CraneParameters, Slider, crane_sliders
+from crane.params.parameters import RANGES, SLIDERS, CraneParameters, crane_sliders
+from crane.params.sliders import SLIDER_REGISTRY
 
 #: RK4 comparison window [s]: short, so that a step of 0.1 ms stays under ~60 ms.
 RK4_WINDOW_S = 0.3
@@ -142,8 +143,8 @@ BRAKING_BOX = ("t_k", "rope_length", "load", "speed")
 #: The lifting height H the braking explorer offers [m], its range and step: from
 #: the longest rope (the load then hangs at the floor) to above the lowest point of
 #: the slowest braking run of the other sliders. Not a slider of ``varied()``: H
-#: only places the ground under the load.
-HEIGHT_SLIDER = Slider("H", "lifting height H", "m", 2.0, 15.0, 0.1, fmt=".1f")
+#: only places the ground under the load (:data:`crane.params.sliders.SLIDER_REGISTRY`).
+HEIGHT_SLIDER = SLIDER_REGISTRY["H"]
 
 #: The slider grids :func:`ground_advice` rounds to: the five of ``varied()`` and H (Table 1's;
 #: :func:`ground_sliders` gives them for any crane).

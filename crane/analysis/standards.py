@@ -1,13 +1,15 @@
-r"""Hoisting dynamic factors of the main crane design codes.
+r"""Hoisting dynamic factors of the main crane design codes: each code's rule as a function.
 
 The factor that multiplies the hoist load to cover the dynamic effect of lifting
 it off the ground, as given by EN 13001-2 (:math:`\varphi_2`), FEM 1.001
 (:math:`\psi`), CMAA 70 (:math:`1 + HLF`) and DIN 15018-1 (:math:`\psi`).
 
-The coefficients live in ``data/standards.csv``; :func:`load_standards` reads and
-checks that file, and every function here takes the rows it returned (or reads the
-file itself). Speeds are in m/s everywhere in the interface; each code's own unit
-(ft/min, m/min) is used only inside, where its formula needs it.
+The coefficients live in ``data/standards.csv``, read and checked by
+:func:`crane.params.standards_table.load_standards`; every function here takes the
+rows it returned (or reads the file itself). Speeds are in m/s everywhere in the
+interface; each code's own unit (ft/min, m/min) is used only inside, where its
+formula needs it. What the four codes say, how their classes are chosen and where
+the paper's 1.15 can come from: ``docs/standards.md``.
 
 .. warning::
    Every coefficient and rule here comes from secondary transcriptions of the
@@ -19,26 +21,17 @@ reads no file.
 """
 import math
 import re
-from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from crane.params.errors import CraneInputError, DataFileError
-from crane.params.files import csv_rows, read_text
+from crane.analysis.stress import DYNAMIC_COEFFICIENT_PAPER
+from crane.params.errors import CraneInputError, check_array_in_range
 from crane.params.parameters import RANGES
-from crane.params.table1 import DATA_DIR
-
-#: The coefficient table shipped with the workbook.
-STANDARDS_CSV = DATA_DIR / "standards.csv"
-
-EN_13001 = "EN 13001-2"
-FEM_1001 = "FEM 1.001"
-CMAA_70 = "CMAA 70"
-DIN_15018 = "DIN 15018-1"
-#: The codes, in the order :func:`dynamic_factors` lists them.
-CODES = (EN_13001, FEM_1001, CMAA_70, DIN_15018)
+# The table's names, used here and imported from here by the notebooks, the CLI and the tests.
+from crane.params.standards_table import (  # noqa: F401
+    CMAA_70, CODES, DIN_15018, EN_13001, FEM_1001, M_S_PER_FT_MIN, SLOPE_UNITS, SPEED_UNITS, STANDARDS_CSV,
+    StandardRow, load_standards)
 
 #: What each code calls the class that selects its coefficients.
 CLASS_KIND = {
@@ -55,260 +48,9 @@ CREEP_DRIVE_CLASSES = ("HD2", "HD3")
 #: Drive classes whose phi2,min is that of ``intercept_hd3_hd5`` (1.05).
 LOW_MIN_DRIVE_CLASSES = ("HD3", "HD5")
 
-#: 1 ft/min in m/s, exact: 0.3048 m / 60 s.
-M_S_PER_FT_MIN = 0.00508
-#: Speed units a code's formula may use, as the factor that converts them to m/s.
-SPEED_UNITS = {"m/s": 1.0, "m/min": 1.0 / 60.0, "ft/min": M_S_PER_FT_MIN}
-#: The slope unit that goes with each speed unit (the slope multiplies the speed).
-SLOPE_UNITS = {"m/s": "s/m", "m/min": "min/m", "ft/min": "min/ft"}
-
-#: The dynamic coefficient and hoisting speed of the paper's bridge crane.
-PAPER_DYNAMIC_FACTOR = 1.15
+#: The dynamic coefficient and hoisting speed of the paper's bridge crane (ϑ = 1.15: :mod:`crane.analysis.stress`).
+PAPER_DYNAMIC_FACTOR = DYNAMIC_COEFFICIENT_PAPER
 PAPER_HOISTING_SPEED = 0.14  # m/s
-
-REQUIRED_COLUMNS = (
-    "code", "class", "intercept", "slope", "slope_unit", "speed_unit",
-    "speed_cap", "factor_min", "factor_max", "intercept_hd3_hd5",
-    "deflection_min_m", "deflection_max_m", "unit_note", "source",
-)
-_NUMBER_COLUMNS = ("intercept", "slope")
-_OPTIONAL_NUMBER_COLUMNS = (
-    "speed_cap", "factor_min", "factor_max", "intercept_hd3_hd5",
-    "deflection_min_m", "deflection_max_m",
-)
-_SECONDARY = "secondary transcription"
-
-
-@dataclass(frozen=True)
-class StandardRow:
-    """One (code, class) row of ``data/standards.csv``, checked.
-
-    Attributes
-    ----------
-    code : str
-        Design code, one of :data:`CODES`.
-    cls : str
-        Class within the code (hoisting class, crane type or service class).
-    intercept : float
-        Factor at zero speed [-] (EN 13001-2: phi2,min under HD1/HD2/HD4).
-    slope : float
-        Increase of the factor per unit speed [1/(speed_unit)], e.g. beta2 [s/m].
-    slope_unit : str
-        Unit of ``slope``, the reciprocal of ``speed_unit``.
-    speed_unit : str
-        Unit the code's formula takes the speed in: m/s, m/min or ft/min.
-    speed_cap : float or None
-        Speed above which the factor stays constant [speed_unit], or None.
-    factor_min, factor_max : float or None
-        Bounds of the factor [-], or None.
-    intercept_hd3_hd5 : float or None
-        EN 13001-2 phi2,min under drive classes HD3 and HD5 [-].
-    deflection_min_m, deflection_max_m : float or None
-        EN 13001-2 range of the characteristic vertical deflection that selects
-        this hoisting class [m], lower bound included; None above: no upper bound.
-    unit_note : str
-        How the columns combine and in which units.
-    source : str
-        Where the values come from.
-    line : int
-        Line of the row in the file.
-    path : str
-        File the row was read from.
-    """
-
-    code: str
-    cls: str
-    intercept: float
-    slope: float
-    slope_unit: str
-    speed_unit: str
-    speed_cap: float | None
-    factor_min: float | None
-    factor_max: float | None
-    intercept_hd3_hd5: float | None
-    deflection_min_m: float | None
-    deflection_max_m: float | None
-    unit_note: str
-    source: str
-    line: int
-    path: str
-
-
-def load_standards(path=None):
-    """Read and check the coefficient table of the hoisting dynamic factors.
-
-    Parameters
-    ----------
-    path : str or Path, optional
-        CSV file with the columns of :data:`REQUIRED_COLUMNS`. Default:
-        ``data/standards.csv`` beside the ``crane`` package.
-
-    Returns
-    -------
-    tuple of StandardRow
-        The rows in file order.
-
-    Raises
-    ------
-    crane.params.errors.DataFileError
-        The file cannot be read or is not a regular file of at most 1 MB in UTF-8 text
-        (:func:`crane.params.files.read_text`), a column is missing, repeated or unknown, a
-        row has the wrong number of fields, a number is not a finite number, a code, unit or
-        class is unknown or repeated, a code has no row, a factor (intercept, factor_min,
-        factor_max, intercept_hd3_hd5) is outside :data:`FACTOR_RANGE` (below 1: the load
-        lighter than at rest), a slope is negative or steeper than :data:`MAX_SLOPE`, a
-        ``source`` does not say the values are a secondary transcription, or the EN 13001-2
-        deflection ranges leave a gap. The message names the file, the line and the problem.
-
-    Examples
-    --------
-    >>> rows = load_standards()
-    >>> [(r.code, r.cls) for r in rows][:2]
-    [('EN 13001-2', 'HC1'), ('EN 13001-2', 'HC2')]
-    """
-    path, text = read_text(STANDARDS_CSV if path is None else path, what="data file")
-    header, table = csv_rows(path, text, REQUIRED_COLUMNS)
-    rows, seen = [], {}
-    for line, fields in table:
-        where = f"{path}, line {line}"
-        raw = {name: field.strip() for name, field in zip(header, fields)}
-        rows.append(_parse_row(raw, where, line, path))
-        key = (rows[-1].code, rows[-1].cls)
-        if key in seen:
-            raise DataFileError(f"{where}: {key[0]} {key[1]} is given twice (first on line {seen[key]})")
-        seen[key] = line
-    if not rows:
-        raise DataFileError(f"{path}: no data rows")
-    absent = [code for code in CODES if not any(r.code == code for r in rows)]
-    if absent:
-        raise DataFileError(f"{path}: no row for {', '.join(absent)}; every code of {', '.join(CODES)} "
-                            "needs at least one row")
-    _check_deflection_ranges(rows, path)
-    return tuple(rows)
-
-
-#: What a dynamic factor of the table may be [-]: at least 1 (the static load), at most 3.
-FACTOR_RANGE = (1.0, 3.0)
-#: Steepest slope of a factor over the hoisting speed [s/m] (the table's steepest: CMAA's 0.98).
-MAX_SLOPE = 2.0
-#: Largest characteristic deflection of an EN 13001-2 class bound [m].
-MAX_DEFLECTION = 10.0
-
-
-def _short(text, n=40):
-    """``repr`` of a field for a message, at most about ``n`` characters."""
-    return repr(text if len(text) <= n else text[:n] + "...")
-
-
-def _parse_row(raw, where, line, path):
-    """Turn one CSV record into a StandardRow, or raise naming the problem."""
-    code = raw["code"]
-    if code not in CODES:
-        raise DataFileError(f"{where}: unknown code {code!r}; valid: {', '.join(CODES)}")
-    cls = raw["class"]
-    if not cls:
-        raise DataFileError(f"{where}: empty class")
-    numbers = {}
-    for name in _NUMBER_COLUMNS + _OPTIONAL_NUMBER_COLUMNS:
-        text = raw[name]
-        if not text:
-            if name in _NUMBER_COLUMNS:
-                raise DataFileError(f"{where}: column {name!r} is empty; a number is required")
-            numbers[name] = None
-            continue
-        try:
-            value = float(text)
-        except ValueError:
-            raise DataFileError(f"{where}: column {name!r} is not a number: {_short(text)}") from None
-        if not math.isfinite(value):
-            raise DataFileError(f"{where}: column {name!r} must be finite, got {_short(text)}")
-        numbers[name] = value
-    speed_unit = raw["speed_unit"]
-    if speed_unit not in SPEED_UNITS:
-        raise DataFileError(
-            f"{where}: unknown speed_unit {speed_unit!r}; valid: {', '.join(SPEED_UNITS)}"
-        )
-    if raw["slope_unit"] != SLOPE_UNITS[speed_unit]:
-        raise DataFileError(
-            f"{where}: slope_unit {raw['slope_unit']!r} does not go with speed_unit "
-            f"{speed_unit!r}; expected {SLOPE_UNITS[speed_unit]!r}"
-        )
-    if numbers["speed_cap"] is not None and numbers["speed_cap"] <= 0:
-        raise DataFileError(f"{where}: speed_cap must be > 0 {speed_unit}, got {numbers['speed_cap']!r}")
-    # physical rules: a dynamic factor is at least 1 at every speed, and grows with it
-    for name in ("intercept", "intercept_hd3_hd5", "factor_min", "factor_max"):
-        low, high = FACTOR_RANGE
-        if numbers[name] is not None and not low <= numbers[name] <= high:
-            raise DataFileError(f"{where}: {name} = {numbers[name]!r} is a dynamic factor and must be between "
-                                f"{low:g} and {high:g} (a factor below 1 would make the load lighter)")
-    slope_si = numbers["slope"] / SPEED_UNITS[speed_unit]  # [s/m]
-    if not 0 <= slope_si <= MAX_SLOPE:
-        raise DataFileError(f"{where}: slope = {numbers['slope']!r} {raw['slope_unit']} ({slope_si:.4g} s/m) must be "
-                            f"between 0 and {MAX_SLOPE:g} s/m: the factor grows with the hoisting speed")
-    for name in ("deflection_min_m", "deflection_max_m"):
-        if numbers[name] is not None and not 0 <= numbers[name] <= MAX_DEFLECTION:
-            raise DataFileError(f"{where}: {name} = {numbers[name]!r} m must be between 0 and {MAX_DEFLECTION:g} m")
-    low, high = numbers["factor_min"], numbers["factor_max"]
-    if low is not None and high is not None and low > high:
-        raise DataFileError(f"{where}: factor_min {low!r} is above factor_max {high!r}")
-    if code == EN_13001:
-        for name in ("intercept_hd3_hd5", "deflection_min_m"):
-            if numbers[name] is None:
-                raise DataFileError(f"{where}: column {name!r} is empty; EN 13001-2 rows need it")
-    if not raw["unit_note"]:
-        raise DataFileError(f"{where}: empty unit_note; say the units of the coefficients")
-    if _SECONDARY not in raw["source"].lower():
-        raise DataFileError(
-            f"{where}: source must say the values come from a {_SECONDARY}, got {raw['source']!r}"
-        )
-    return StandardRow(
-        code=code, cls=cls, slope_unit=raw["slope_unit"], speed_unit=speed_unit,
-        unit_note=raw["unit_note"], source=raw["source"], line=line, path=str(path), **numbers,
-    )
-
-
-def _check_deflection_ranges(rows, path):
-    """EN 13001-2 deflection ranges must cover [0, inf) without gap or overlap."""
-    en_rows = sorted((r for r in rows if r.code == EN_13001), key=lambda r: r.deflection_min_m)
-    expected_low = 0.0
-    for row in en_rows:
-        if not math.isclose(row.deflection_min_m, expected_low, abs_tol=1e-12):
-            raise DataFileError(
-                f"{path}, line {row.line}: deflection range of {row.cls} starts at "
-                f"{row.deflection_min_m!r} m, expected {expected_low!r} m (gap or overlap)"
-            )
-        if row.deflection_max_m is None:
-            expected_low = math.inf
-            continue
-        if row.deflection_max_m <= row.deflection_min_m:
-            raise DataFileError(
-                f"{path}, line {row.line}: deflection_max_m {row.deflection_max_m!r} m of "
-                f"{row.cls} is not above deflection_min_m {row.deflection_min_m!r} m"
-            )
-        expected_low = row.deflection_max_m
-    if en_rows and expected_low != math.inf:
-        raise DataFileError(
-            f"{path}, line {en_rows[-1].line}: no EN 13001-2 class covers deflections "
-            f">= {expected_low!r} m; leave deflection_max_m empty on the most flexible class"
-        )
-
-
-# ---------------------------------------------------------------- input checks
-
-
-def _as_nonnegative(value, name, unit, high=None):
-    """Return ``value`` as a float array if every element is finite, >= 0 and (if given) <= high."""
-    bound = ">= 0" if high is None else f"between 0 and {high:g}"
-    try:
-        array = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise CraneInputError(f"{name} must be a finite number {bound} {unit}, got {value!r}") from None
-    bad = ~np.isfinite(array) | (array < 0) | ((array > high) if high is not None else False)
-    if np.any(bad):
-        first = float(array[bad].flat[0])
-        raise CraneInputError(f"{name} must be a finite number {bound} {unit}, got {first!r} {unit}")
-    return array
-
 
 #: Fastest hoisting speed the codes are evaluated at [m/s]: the model's range of v_diz.
 MAX_SPEED = RANGES["v_diz"][1]
@@ -455,7 +197,7 @@ def characteristic_hoisting_speed(max_speed, drive_class="HD1", creep_speed=None
     >>> print(f"{characteristic_hoisting_speed(0.14, 'HD4'):.3f}")
     0.070
     """
-    max_speed = _as_nonnegative(max_speed, "speed", "m/s", MAX_SPEED)
+    max_speed = check_array_in_range("speed", max_speed, "m/s", 0.0, MAX_SPEED)
     drive_class = _check_drive_class(drive_class)
     if creep_speed is None:
         if drive_class in CREEP_DRIVE_CLASSES:
@@ -464,7 +206,7 @@ def characteristic_hoisting_speed(max_speed, drive_class="HD1", creep_speed=None
                 f"v_h = v_h,cs (the steady creep hoisting speed); pass creep_speed in m/s"
             )
     else:
-        creep_speed = _as_nonnegative(creep_speed, "creep_speed", "m/s", MAX_SPEED)
+        creep_speed = check_array_in_range("creep_speed", creep_speed, "m/s", 0.0, MAX_SPEED)
         creep, top = np.broadcast_arrays(creep_speed, max_speed)
         too_fast = creep > top
         if np.any(too_fast):
@@ -589,11 +331,8 @@ def hoisting_class_from_deflection(deflection, rows=None):
     HC3, 0.299 m: HC3, 0.300 m: HC2, 0.799 m: HC2, 0.800 m: HC1).
 
     .. warning::
-       Not verified: that EN 13001-2 itself gives this rule, and in which clause
-       (it is often attributed to an informative annex, e.g. Annex B). No copy
-       of the standard text was found. Treat it as a secondary transcription to
-       check; a crane type table (e.g. bridge cranes HC3/HC4) is the other
-       common way to choose the class.
+       Not verified that EN 13001-2 itself gives this rule, nor in which clause; a
+       secondary transcription to check (``docs/standards.md``).
 
     References
     ----------
@@ -607,7 +346,7 @@ def hoisting_class_from_deflection(deflection, rows=None):
     >>> hoisting_class_from_deflection(0.2)
     'HC3'
     """
-    deflection = _as_nonnegative(deflection, "deflection", "m")
+    deflection = check_array_in_range("deflection", deflection, "m", 0.0, math.inf)
     rows = load_standards() if rows is None else rows
     names = np.full(deflection.shape, "", dtype=object)
     for row in (r for r in rows if r.code == EN_13001):
@@ -659,8 +398,6 @@ def fem1001_psi(speed, crane_type="bridge", rows=None):
        Secondary transcription, not checked against the standard text.
        :math:`\xi` and the 1.15 floor are quoted in [2]_, the 1 m/s cap and the
        bridge-crane limits 1.15 (below 0.25 m/s) and 1.6 (above 1 m/s) in [3]_.
-       FEM 1.001 booklet 9 (9.3) is said to offer the EN-style
-       :math:`\varphi_2` instead; not verified.
 
     References
     ----------
@@ -677,7 +414,7 @@ def fem1001_psi(speed, crane_type="bridge", rows=None):
     >>> print(f"{fem1001_psi(0.5):.2f}")
     1.30
     """
-    speed = _as_nonnegative(speed, "speed", "m/s", MAX_SPEED)
+    speed = check_array_in_range("speed", speed, "m/s", 0.0, MAX_SPEED)
     row = _find_row(rows, FEM_1001, crane_type)
     return _out(_evaluate(row, speed))
 
@@ -737,7 +474,7 @@ def cmaa70_factor(speed, service_class="A-F", rows=None):
     >>> print(f"{cmaa70_factor(0.6):.2f}")
     1.50
     """
-    speed = _as_nonnegative(speed, "speed", "m/s", MAX_SPEED)
+    speed = check_array_in_range("speed", speed, "m/s", 0.0, MAX_SPEED)
     row = _find_row(rows, CMAA_70, service_class)
     return _out(_evaluate(row, speed))
 
@@ -777,7 +514,7 @@ def cmaa70_hoist_load_factor(speed, service_class="A-F", rows=None):
     >>> print(f"{cmaa70_hoist_load_factor(0.14):.2f}")
     0.15
     """
-    speed = _as_nonnegative(speed, "speed", "m/s", MAX_SPEED)
+    speed = check_array_in_range("speed", speed, "m/s", 0.0, MAX_SPEED)
     row = _find_row(rows, CMAA_70, service_class)
     return _out(_evaluate(row, speed) - row.intercept)
 
@@ -839,10 +576,10 @@ def din15018_psi(speed, hoisting_class, speed_cap=None, rows=None):
     >>> print(f"{din15018_psi(0.14, 'H2'):.5f}")
     1.23696
     """
-    speed = _as_nonnegative(speed, "speed", "m/s", MAX_SPEED)
+    speed = check_array_in_range("speed", speed, "m/s", 0.0, MAX_SPEED)
     row = _find_row(rows, DIN_15018, hoisting_class)
     if speed_cap is not None:
-        speed_cap = float(_as_nonnegative(speed_cap, "speed_cap", "m/min"))
+        speed_cap = float(check_array_in_range("speed_cap", speed_cap, "m/min", 0.0, math.inf))
         if speed_cap == 0:
             raise CraneInputError("speed_cap must be a finite number > 0 m/min, got 0.0 m/min")
     return _out(_evaluate(row, speed, speed_cap=speed_cap))
@@ -981,7 +718,7 @@ def dynamic_factors(speed, drive_class="HD1", creep_speed=None, rows=None):
         raise CraneInputError(
             f"speed must be a single finite number >= 0 m/s, got an array of shape {np.shape(speed)}"
         )
-    speed = float(_as_nonnegative(speed, "speed", "m/s", MAX_SPEED))
+    speed = float(check_array_in_range("speed", speed, "m/s", 0.0, MAX_SPEED))
     drive_class = _check_drive_class(drive_class)
     rows = load_standards() if rows is None else rows
     records = []
@@ -1030,7 +767,7 @@ def where_1_15_comes_from(speed=PAPER_HOISTING_SPEED, target=PAPER_DYNAMIC_FACTO
     >>> print(where_1_15_comes_from()["CMAA 70"].split(";")[0])
     minimum HLF 0.15 gives 1 + HLF = 1.15 for hoisting speeds up to 30.0 ft/min = 0.152 m/s
     """
-    speed = float(_as_nonnegative(speed, "speed", "m/s", MAX_SPEED))
+    speed = float(check_array_in_range("speed", speed, "m/s", 0.0, MAX_SPEED))
     rows = load_standards() if rows is None else rows
     by_code = {code: [r for r in rows if r.code == code] for code in CODES}
     return {

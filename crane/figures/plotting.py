@@ -13,9 +13,17 @@ from crane.params.units import KN, MM
 #: notebook next to JupyterLab's file browser on a 1366 px wide laptop screen
 #: (the output area is 934 px there).
 MAX_FIGURE_WIDTH_PX = 880
-#: Smallest text inside a figure on the lecture page [pt]: 14.6 px at 100 dpi,
-#: readable on a projector next to the page's 18-20 px text.
-LECTURE_MIN_TEXT_PT = 10.5
+#: Smallest text inside a figure on the lecture page [pt]: 18.75 px at 100 dpi, at least the
+#: lecture page's body text (18 px, ``share/jupyter/voila/templates/lecture``) on screen, where
+#: the view shows the figure at least at its own size (``FigureView.fit``) from 1280 px on.
+LECTURE_MIN_TEXT_PT = 13.5
+#: On the lecture page a live figure is this much wider and taller [-] than in a notebook
+#: (:func:`lecture_figsize`): 8.8 in become 11.9 in, 1188 px, the width of the lecture page's
+#: output area at 1280 x 720 (about 1200 px); the height grows less, so that a figure and its
+#: sliders fit a 720 px screen together. Wider screens scale the figure up (``FigureView.fit``).
+LECTURE_FIGURE_SCALE = (1.35, 1.15)
+#: Gap between an axis and its x tick labels on the lecture page [pt] (Matplotlib's is 3.5).
+LECTURE_TICK_PAD_PT = 6.0
 
 LABELS = {
     "t": "Time $t$ [s]",
@@ -33,6 +41,17 @@ LABELS = {
 def label(name):
     """Axis label of a quantity, e.g. ``label("q1")`` -> ``'Girder deflection $q_1$ [mm]'``."""
     return LABELS[name]
+
+
+def axis_label(name, two_lines=None):
+    """:func:`label` for an axis; in two lines, the quantity's words over its symbol and unit
+    (``"Rope force\n$S$ [kN]"``), so that it fits a small panel's side: ``two_lines`` True, or
+    None (the default) for two lines on the lecture page only (:func:`lecture_mode`)."""
+    text = LABELS[name]
+    if (lecture_mode() if two_lines is None else two_lines) and " $" in text:
+        words, _, rest = text.partition(" $")
+        return f"{words}\n${rest}"
+    return text
 
 
 def screen(result):
@@ -126,7 +145,8 @@ def lecture_text(fig, min_pt=None):
     """On the lecture page, raise every text of ``fig`` to at least ``min_pt`` [pt].
 
     Call it once the figure is built and before its layout is fixed (as
-    :func:`freeze_layout` does). Tick labels are raised through
+    :func:`freeze_layout` does). A figure not made by :func:`live_figure` (a notebook's
+    own) grows to :func:`lecture_figsize` first, once, so that the larger text fits it. Tick labels are raised through
     ``tick_params``, so that the ticks made at later draws keep the size.
     Does nothing outside lecture mode (:func:`lecture_mode`); returns ``fig``.
     """
@@ -135,16 +155,41 @@ def lecture_text(fig, min_pt=None):
     from matplotlib.text import Text
 
     min_pt = LECTURE_MIN_TEXT_PT if min_pt is None else min_pt
+    if not getattr(fig, "_crane_lecture_size", False):  # a notebook's own figure: as large as a live one
+        fig.set_size_inches(lecture_figsize(fig.get_size_inches()), forward=True)
+        fig._crane_lecture_size = True
     fig.draw_without_rendering()  # tick labels exist only after a draw
     for ax in fig.axes:
         for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y")):
             sizes = [t.get_fontsize() for t in axis.get_ticklabels(which="both")]
             if sizes and min(sizes) < min_pt:
                 ax.tick_params(axis=name, which="both", labelsize=min_pt)
+        # the x tick labels a little lower: at this size the first one would touch the lowest
+        # y tick label in the axes' corner
+        ax.tick_params(axis="x", which="both", pad=max(ax.xaxis.get_major_ticks()[0].get_pad()
+                                                       if ax.xaxis.get_major_ticks() else 0.0, LECTURE_TICK_PAD_PT))
     for text in fig.findobj(Text):
         if text.get_fontsize() < min_pt:
             text.set_fontsize(min_pt)
     return fig
+
+
+def lecture_figsize(figsize):
+    """A live figure's size [in]: ``figsize`` in a notebook, scaled by :data:`LECTURE_FIGURE_SCALE`
+    on the lecture page (:func:`lecture_mode`), where the text is larger (:func:`lecture_text`).
+
+    Examples
+    --------
+    >>> import os; saved = os.environ.get("CRANE_LECTURE"); os.environ["CRANE_LECTURE"] = "1"
+    >>> [round(v, 2) for v in lecture_figsize((8.8, 4.2))]
+    [11.88, 4.83]
+    >>> os.environ["CRANE_LECTURE"] = "0"; lecture_figsize((8.8, 4.2))
+    (8.8, 4.2)
+    >>> _ = os.environ.pop("CRANE_LECTURE") if saved is None else os.environ.update(CRANE_LECTURE=saved)
+    """
+    if not lecture_mode():
+        return tuple(figsize)
+    return (figsize[0] * LECTURE_FIGURE_SCALE[0], figsize[1] * LECTURE_FIGURE_SCALE[1])
 
 
 def text_size(pt):
@@ -198,7 +243,8 @@ def live_figure(nrows=None, ncols=1, figsize=(8.0, 5.0), margins=None, layout=No
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=figsize, layout=layout)
+    fig = Figure(figsize=lecture_figsize(figsize), layout=layout)
+    fig._crane_lecture_size = lecture_mode()  # sized for the lecture page already (lecture_text)
     FigureCanvasAgg(fig)
     axes = None if nrows is None else fig.subplots(nrows, ncols, **kwargs)
     if margins:

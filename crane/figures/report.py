@@ -27,14 +27,13 @@ from crane.analysis.stress import (SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER, SIG
 from crane.params.errors import CraneInputError
 from crane.figures import schematics
 from crane.figures.exports import FIGURE_FORMATS, figure_metadata
+from crane.figures.motion import draw_motion, motion_title, show_motion
 from crane.params.files import target_path, write_new
 from crane.params.parameters import CraneParameters
 from crane.figures.plotting import label, screen
 from crane.numerics.solvers import solve
 from crane.params.units import MM, MPA
 
-#: Zoom on the start of the motion [s] (the girder's peak comes at ~0.02 s).
-ZOOM_S = 0.25
 
 
 def _runs(params=None):
@@ -49,50 +48,29 @@ def _metadata(runs, figure, cases):
             **runs["params"].as_dict()}
 
 
-def _q1_panels(fig, result, title):
-    """q1(t) over the whole run (left) and its first 0.25 s (right); returns both axes."""
-    ax, zoom = fig.subplots(1, 2, width_ratios=(2.2, 1.0))
-    d, s = screen(result), result.summary
-    q1st, peak = s.q1_static_m * MM, s.q1_max_m * MM
-    for a in (ax, zoom):
-        a.plot(d["t"], d["q1"], color="C0", lw=1.6, label="$q_1(t)$")
-        a.axhline(q1st, color="0.3", ls="--", lw=1, label=f"static $q_{{1st}}$ = {q1st:.3f} mm")
-        a.plot([s.t_q1_max_s], [peak], "v", color="C3", ms=8,
-               label=f"peak {peak:.3f} mm at {s.t_q1_max_s:.3f} s, $\\psi$ = {s.psi_girder:.3f}")
-        a.set(xlabel=label("t"), ylabel=label("q1"))
-        a.grid(True, lw=0.4, alpha=0.5)
-    ax.set_xlim(0, result.t[-1])
-    zoom.set_xlim(0, ZOOM_S)
-    zoom.set_title(f"first {ZOOM_S:g} s")
-    ax.set_title(title)
-    return ax, zoom
+def _q1_figure(fig, runs, case):
+    """The q1 row of the explorers' motion figure (:func:`crane.figures.motion.draw_motion`, the
+    same drawing), for the run of ``case``, with its peak, ψ and static deflection in the title."""
+    r = runs[case]
+    s = r.summary
+    drawing = draw_motion(fig, case, panels="q1")
+    show_motion(drawing, r, title=(
+        f"{motion_title(case)}\npeak $q_{{1,max}}$ = {s.q1_max_m * MM:.3f} mm at {s.t_q1_max_s:.3f} s, "
+        f"static $q_{{1st}}$ = {s.q1_static_m * MM:.3f} mm, $\\psi$ = {s.psi_girder:.3f}"))
+    return drawing
 
 
 def draw_fig5_lifting_q1(fig, runs=None):
     """Fig. 5: the girder deflection q1(t) while lifting, eqs. (23)-(24); returns the metadata."""
     runs = runs or _runs()
-    r = runs["lifting"]
-    ax, _ = _q1_panels(fig, r, "Acceleration while lifting, eqs. (23)-(24), paper's model")
-    ax.axvline(r.params.T, color="C2", ls=":", lw=1.2, label=f"end of the start $T$ = {r.params.T:g} s")
-    ax.legend(loc="upper right", fontsize="small")
+    _q1_figure(fig, runs, "lifting")
     return _metadata(runs, "fig5_lifting_q1", ["lifting"])
 
 
 def draw_fig6_braking_q1(fig, runs=None):
     """Fig. 6: q1(t) while braking a lowering load, eqs. (27)-(28); returns the metadata."""
     runs = runs or _runs()
-    r = runs["braking"]
-    ax, _ = _q1_panels(fig, r, "Braking while lowering, eqs. (27)-(28), paper's model")
-    stop = r.summary.drum_stop_s
-    if stop is not None:
-        ax.axvline(stop, color="C3", ls="--", lw=1.2, label=f"drum stops, brake holds: {stop:.2f} s")
-        ax.axvspan(stop, r.t[-1], color="C3", alpha=0.07, lw=0)
-        where = ax.get_xaxis_transform()
-        ax.text(stop / 2, 0.04, "braking (brake slips)", transform=where, ha="center", color="0.25")
-        ax.text((stop + r.t[-1]) / 2, 0.04, "held", transform=where, ha="center", color="C3")
-    ax.axvline(r.params.t_k, color="C2", ls=":", lw=1.2, label=f"$t_k$ = {r.params.t_k:g} s")
-    # the space under the plateau, before the drum stops, is free
-    ax.legend(loc="center", bbox_to_anchor=(0.4, 0.45), fontsize="small")
+    _q1_figure(fig, runs, "braking")
     return _metadata(runs, "fig6_braking_q1", ["braking"])
 
 

@@ -7,7 +7,8 @@ PNG sent to the browser). :func:`figure_scene` instead walks the figure's
 artists, in matplotlib's drawing order, and turns each into what a browser
 canvas draws: paths and markers in pixel coordinates (matplotlib's own
 transforms, so the same limits, ticks and tick labels as the export), text
-with its anchor, alignment and rotation, legends as entries. No text is
+with its anchor, alignment and rotation (mathtext as runs of :mod:`crane.figures.mathtext`),
+legends as entries. No text is
 measured and nothing is rasterised here; the browser measures and draws
 (``crane/notebook/figure_view.js``), in a few milliseconds.
 
@@ -24,8 +25,6 @@ Coordinates: pixels of the figure at its dpi, origin top left (canvas
 convention; matplotlib's display coordinates have it bottom left). Sizes in
 pixels too (points x dpi / 72). Arrays travel as little-endian float32 bytes.
 """
-import re
-
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.collections import Collection, QuadMesh
@@ -38,6 +37,7 @@ from matplotlib.spines import Spine
 from matplotlib.text import Annotation, Text
 
 from crane.figures import mpl_private
+from crane.figures.mathtext import text_runs
 from crane.figures.mpl_private import Changed
 
 # -- colours, dashes ----------------------------------------------------------------------------
@@ -63,134 +63,6 @@ def _dashes(pattern, px_per_pt):
 
 def _f32(xy):
     return np.ascontiguousarray(xy, dtype="<f4").tobytes()
-
-
-# -- text: mathtext as runs ---------------------------------------------------------------------
-
-_GREEK = {name: chr(code) for name, code in (
-    ("alpha", 0x3B1), ("beta", 0x3B2), ("gamma", 0x3B3), ("delta", 0x3B4), ("epsilon", 0x3B5),
-    ("varepsilon", 0x3B5), ("zeta", 0x3B6), ("eta", 0x3B7), ("theta", 0x3B8), ("vartheta", 0x3D1),
-    ("iota", 0x3B9), ("kappa", 0x3BA), ("lambda", 0x3BB), ("mu", 0x3BC), ("nu", 0x3BD), ("xi", 0x3BE),
-    ("pi", 0x3C0), ("rho", 0x3C1), ("sigma", 0x3C3), ("tau", 0x3C4), ("upsilon", 0x3C5), ("phi", 0x3C6),
-    ("varphi", 0x3C6), ("chi", 0x3C7), ("psi", 0x3C8), ("omega", 0x3C9), ("Gamma", 0x393),
-    ("Delta", 0x394), ("Theta", 0x398), ("Lambda", 0x39B), ("Xi", 0x39E), ("Pi", 0x3A0),
-    ("Sigma", 0x3A3), ("Phi", 0x3A6), ("Psi", 0x3A8), ("Omega", 0x3A9))}
-_SYMBOLS = {
-    "cdot": "\u00b7", "times": "\u00d7", "approx": "\u2248", "leq": "\u2264", "le": "\u2264",
-    "geq": "\u2265", "ge": "\u2265", "neq": "\u2260", "ne": "\u2260", "pm": "\u00b1", "infty": "\u221e",
-    "propto": "\u221d", "partial": "\u2202", "rightarrow": "\u2192", "to": "\u2192", "leftarrow": "\u2190",
-    "sim": "~", "ell": "\u2113", "circ": "\u00b0", "degree": "\u00b0", "%": "%", "$": "$", "_": "_",
-    "#": "#", "&": "&", "{": "{", "}": "}", "minus": "\u2212", "ldots": "\u2026", "dots": "\u2026",
-    "sqrt": "\u221a", "Vert": "\u2016", "|": "\u2016", "vert": "|", "langle": "\u27e8", "rangle": "\u27e9",
-    "sum": "\u2211", "int": "\u222b", "nabla": "\u2207", "prime": "\u2032", "star": "*", "ast": "*",
-    "equiv": "\u2261", "ll": "\u226a", "gg": "\u226b", "uparrow": "\u2191", "downarrow": "\u2193",
-    ",": "\u2009", ":": "\u2005", ";": "\u2005", "!": "", " ": " ", "quad": "\u2003", "qquad": "\u2003\u2003",
-    "left": "", "right": "", "displaystyle": "", "limits": "",
-}
-# accents as spacing characters, drawn by the browser centred over the glyph before them
-_RELATIONS = {"approx", "leq", "le", "geq", "ge", "neq", "ne", "equiv", "propto", "sim", "times", "cdot", "pm",
-              "rightarrow", "to", "leftarrow", "ll", "gg"}
-_ACCENTS = {"dot": "\u02d9", "ddot": "\u00a8", "bar": "\u00af", "overline": "\u00af", "hat": "\u02c6",
-            "tilde": "\u02dc", "vec": "\u2192", "widehat": "\u02c6", "widetilde": "\u02dc"}
-_UPRIGHT = {"mathrm", "mathdefault", "rm", "text", "textrm", "mathregular", "operatorname", "mathbf",
-            "textbf", "mathsf"}
-_TOKEN = re.compile(r"\\[A-Za-z]+|\\.|[{}_^]|[^\\{}_^]")
-ITALIC, SUB, SUP, BOLD, ACCENT = 1, 2, 4, 8, 16
-
-
-def _math_runs(src):
-    """Mathtext (without the dollars) as runs of (text, flags)."""
-    tokens = _TOKEN.findall(src)
-    pos = 0
-
-    def atom(flags, first=False):
-        nonlocal pos
-        while pos < len(tokens) and tokens[pos] == " ":
-            pos += 1  # mathtext ignores spaces
-        if pos >= len(tokens):
-            return []
-        tok = tokens[pos]
-        pos += 1
-        if tok == "{":
-            return group(flags)
-        if tok == "}":
-            return []
-        if tok.startswith("\\"):
-            name = tok[1:]
-            if name in _GREEK:
-                return [(_GREEK[name], flags)]
-            if name in _RELATIONS:
-                return [(f"\u2005{_SYMBOLS[name]}\u2005", flags & ~ITALIC)]
-            if name in _SYMBOLS:
-                return [(_SYMBOLS[name], flags & ~ITALIC)] if _SYMBOLS[name] else []
-            if name in _ACCENTS:
-                inner = atom(flags)
-                if inner:
-                    inner.append((_ACCENTS[name], (inner[-1][1] & ~ITALIC) | ACCENT))
-                return inner
-            if name in _UPRIGHT:
-                extra = BOLD if name in ("mathbf", "textbf") else 0
-                return atom((flags & ~ITALIC) | extra)
-            if name == "frac":
-                top, bottom = atom(flags), atom(flags)
-                return [*top, ("/", flags & ~ITALIC), *bottom]
-            return [(name, flags & ~ITALIC)]
-        if tok in "=<>" or (tok in "+-" and not first and not flags & (SUB | SUP)):
-            # relations and binary operators stand apart, as mathtext spaces them
-            return [(f"\u2005{tok.replace('-', chr(0x2212))}\u2005", flags & ~ITALIC)]
-        if tok == "-":
-            return [("\u2212", flags & ~ITALIC)]
-        italic = ITALIC if tok.isalpha() and flags & ITALIC else 0
-        return [(tok, (flags & ~ITALIC) | italic)]
-
-    def group(flags):
-        nonlocal pos
-        out = []
-        while pos < len(tokens) and tokens[pos] != "}":
-            out.extend(script(flags, first=not out))
-        pos += 1  # the closing brace
-        return out
-
-    def script(flags, first=False):
-        nonlocal pos
-        tok = tokens[pos]
-        if tok in ("_", "^"):
-            pos += 1
-            level = (SUB if tok == "_" else SUP)
-            return [(text, (f & ~(SUB | SUP)) | level) for text, f in atom(flags | level, first=True)]
-        return atom(flags, first=first)
-
-    runs = []
-    while pos < len(tokens):
-        if tokens[pos] == "}":
-            pos += 1
-            continue
-        runs.extend(script(ITALIC, first=not runs))
-    return runs
-
-
-def text_runs(s):
-    """Lines of runs ``[[text, flags], ...]`` of a matplotlib string (mathtext between dollars).
-
-    flags: 1 italic, 2 subscript, 4 superscript, 8 bold, 16 an accent over the glyph before it. Examples: ``"$q_1$ [mm]"`` gives
-    ``[[["q", 1], ["1", 2], [" [mm]", 0]]]``; ``"$\\mathdefault{10^{-2}}$"`` gives 10, −2 raised.
-    """
-    lines = []
-    for line in str(s).split("\n"):
-        runs, math = [], False
-        for k, part in enumerate(re.split(r"(?<!\\)\$", line)):
-            if k % 2:
-                runs.extend(_math_runs(part))
-            elif part:
-                runs.append((part.replace(r"\$", "$"), 0))
-        merged = []
-        for text, flags in runs:
-            if merged and merged[-1][1] == flags:
-                merged[-1][0] += text
-            else:
-                merged.append([text, flags])
-        lines.append(merged)
-    return lines
 
 
 # -- the walk -----------------------------------------------------------------------------------
@@ -262,6 +134,8 @@ class _Scene:
             return
         key = (a.get_visible(), self.fig_key, self.axes_key(a.axes))
         cached = self.cache.get(id(a))
+        if isinstance(a, Legend) and mpl_private.legend_location(a)[0] == 0:
+            cached = None  # 'best' moves with the data, which leaves the legend itself fresh
         if cached is not None and cached[0] == key and not a.stale:
             self.items.extend(cached[1])
             self.skipped.extend(cached[2])
@@ -545,7 +419,7 @@ class _Scene:
 
     def legend(self, leg):
         fs = mpl_private.legend_fontsize(leg) * self.px_per_pt
-        code, fixed = mpl_private.legend_location(leg)
+        code, _ = mpl_private.legend_location(leg)
         ncols = mpl_private.legend_columns(leg)
         entries = []
         for handle, text in zip(leg.legend_handles, leg.texts):
@@ -577,19 +451,29 @@ class _Scene:
             entries.append(entry)
         box = leg.get_bbox_to_anchor()
         x0, y0, x1, y1 = box.extents
+        gap = leg.borderaxespad
+        if code == 0:
+            # 'best' (or a fixed place): where Matplotlib puts it for the data now, sent as the
+            # box the browser fills from its upper left corner (Legend.get_window_extent runs
+            # Matplotlib's own search, _find_best_position, without drawing the figure)
+            x0, y0, x1, y1 = leg.get_window_extent(self.renderer).extents
+            code, gap = 2, 0.0
         frame = leg.legendPatch
         title = leg.get_title()
         self.items.append({
             "k": "legend", "entries": entries, "size": fs, "loc": code,
+            # its texts' and title's own sizes: raised on the lecture page (lecture_text) while the
+            # paddings, made when the legend was, stay in units of its font size (``size``)
+            "text_size": max([t.get_fontsize() for t in leg.texts] or [fs / self.px_per_pt]) * self.px_per_pt,
+            "title_size": title.get_fontsize() * self.px_per_pt,
             "anchor": [float(x0), float(self.h - y1), float(x1 - x0), float(y1 - y0)],
             "ncols": ncols, "borderpad": leg.borderpad, "labelspacing": leg.labelspacing,
             "handlelength": leg.handlelength, "handleheight": leg.handleheight,
             "handletextpad": leg.handletextpad, "columnspacing": leg.columnspacing,
-            "borderaxespad": leg.borderaxespad,
+            "borderaxespad": gap,
             "frame": {"fill": css(frame.get_facecolor()), "stroke": css(frame.get_edgecolor()),
                       "lw": frame.get_linewidth() * self.px_per_pt} if leg.get_frame_on() else None,
             "title": text_runs(title.get_text()) if title.get_visible() and title.get_text() else None,
-            "fixed": list(fixed) if fixed is not None else None,
         })
 
     def figure(self):

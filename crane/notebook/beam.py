@@ -15,16 +15,17 @@ from crane.analysis.beam import three_mass_at, Crane
 from crane.figures.beam import BeamRunFigure
 from crane.figures.plotting import freeze_layout
 from crane.numerics.solvers import solve
-from crane.params.parameters import RANGES, CraneParameters, Slider
+from crane.params.parameters import RANGES, CraneParameters
+from crane.params.sliders import SLIDER_REGISTRY
 from crane.params.units import KN, MM
 from crane.physics.beam import STEEL_ZETA, TABLE1_SPAN, BeamGirder
-from crane.notebook.widgets import LiveFigure, SliderSpec, make_slider, readout_table, slider_specs
+from crane.notebook.widgets import LiveFigure, make_slider, slider_specs
 
 DAMPING = {"Table 1's ζ = 0.504": "crane", f"steel, ζ = {STEEL_ZETA:.4f}": "steel"}
 #: Two columns of sliders, so that every slider is on screen with the figure it drives (1366 × 768).
 #: The span slider, made for Table 1's assumed 5 m; for another crane it follows its span
 #: (:meth:`crane.params.parameters.Slider.around`).
-SPAN_SLIDER = Slider("span", "span L", "m", 2.5, 15.0, 0.25)
+SPAN_SLIDER = SLIDER_REGISTRY["span"]
 _NARROW = dict(style={"description_width": "12.5em"}, layout={"width": "29em"})
 
 
@@ -58,7 +59,7 @@ class BeamExplorer(LiveFigure):
         sliders = {
             "modes": W.IntSlider(value=modes, min=1, max=16, step=1, description="modes N",
                                  continuous_update=True, **_NARROW),
-            "a_over_L": make_slider("a_over_L", a_over_L, spec=SliderSpec("trolley a/L", "-", 0.05, 0.5, 0.01),
+            "a_over_L": make_slider("a_over_L", a_over_L, spec=SLIDER_REGISTRY["a_over_L"],
                                     **_NARROW),
             "span": make_slider("span", g.span, spec=SPAN_SLIDER.around(g.span, TABLE1_SPAN, *RANGES["span"]),
                                 **_NARROW),
@@ -86,7 +87,16 @@ class BeamExplorer(LiveFigure):
                            W.HBox([self.damping, self.play])])
         self._widget.children = (controls, *self._widget.children[1:])
         self.update()
+        # the layout runs once, with tick labels as wide as the sliders make them (six characters,
+        # "-0.010"), so that the two-line y labels stay inside the figure at every other setting
+        f = self.figure
+        limits = [(ax, ax.get_ylim()) for ax in (f.ax_span, f.ax_q, f.ax_m)]
+        for ax, _ in limits:
+            ax.set_ylim(-0.0125, 0.0275)
         freeze_layout(self.fig)
+        for ax, _ in limits:
+            ax._crane_fitted = False  # fit_y fits afresh, not to the layout's limits
+        self.update()
 
     # -- the model of the sliders ------------------------------------------------------
     def crane(self):
@@ -122,7 +132,7 @@ class BeamExplorer(LiveFigure):
         self.values = dict(psi_q1=s.psi_girder, psi_moment=s.psi_moment, psi_three=three.summary.psi_girder,
                            q1_max=s.q1_max_m, moment_max=s.moment_max_N_m, f_girder=f_girder,
                            dt=float(r.t[1] - r.t[0]), modes=g.modes, a_over_L=float(g.a_over_L))
-        self.readout.value = readout_table([
+        self.show_readout([
             ("deflection under the trolley: peak q<sub>1,max</sub> / factor ψ",
              f"{s.q1_max_m * MM:.3f} mm / {s.psi_girder:.3f}"),
             ("moment under the trolley: peak M<sub>max</sub> / factor ψ<sub>M</sub> = M<sub>max</sub>/(Pab/L)",

@@ -18,8 +18,11 @@ figures, each with one message, large fonts and few controls:
   chosen with a dropdown.
 
 What they show is computed in :mod:`crane.analysis.factor` (factors over
-speed, the numbers of the paper's claim, the tables, the maps); here are the
-figures and the large HTML tables of the lecture page (:func:`show_table`).
+speed, the numbers of the paper's claim, the tables, the maps); the figures are
+drawn by :mod:`crane.figures.factor` (``draw_bars``; ``draw_speed`` and
+``show_speed``; ``draw_map`` and ``show_map``); here are the sliders, the
+dropdown, the readouts and the large HTML tables of the lecture page
+(:func:`show_table`).
 """
 import math
 import time
@@ -28,21 +31,25 @@ import numpy as np
 import pandas as pd
 
 from crane.analysis import standards as st
-from crane.analysis.factor import (MAP_POINTS, MAPS, PLOTTED_CODES, SCENARIOS, SPEED_GRID, STANDARDS_GRID,
-                                   case_factors, code_column, factor_map, factors_over_speed, liftoff_jerk_speed,
-                                   map_values, simulated_at_speed, standards_over_speed)
+from crane.analysis.factor import (MAP_POINTS, MAPS, PLOTTED_CODES, SPEED_GRID, STANDARDS_GRID, case_factors,
+                                   factor_map, factors_over_speed, liftoff_jerk_speed, map_values,
+                                   simulated_at_speed, standards_over_speed)
 from crane.analysis.stress import DYNAMIC_COEFFICIENT_PAPER
-from crane.figures.plotting import label, labelled_contours, live_figure, text_size
+from crane.figures.factor import SPEED_SERIES, SPEED_YLIM, draw_bars, draw_map, draw_speed, show_map, show_speed
+# the maps' styles, also where this module had them (notebook 08's readers, the tests)
+from crane.figures.factor import AXIS_LABELS, CONTOUR_LEVELS, QUANTITY_LABELS, increment_norm  # noqa: F401
+from crane.figures.plotting import live_figure
 from crane.numerics.solvers import solve
 from crane.params.errors import CraneInputError
-from crane.params.parameters import RANGES, SLIDERS, CraneParameters, Slider
+from crane.params.parameters import RANGES, SLIDERS, CraneParameters
+from crane.params.sliders import SLIDER_REGISTRY
 from crane.physics.liftoff import rope_factor_rigid_girder
 from crane.notebook.widgets import LiveFigure, make_slider
 
 #: The hoisting-speed slider: the standards' range 0-1.5 m/s (the model needs v > 0).
 #: The speed slider of :class:`SpeedExplorer`, made for Table 1's 0.14 m/s; for another crane it
 #: follows its speed (:meth:`crane.params.parameters.Slider.around`).
-SPEED_SLIDER = Slider("v_diz", "hoisting speed v", "m/s", 0.02, 1.5, 0.01)
+SPEED_SLIDER = SLIDER_REGISTRY["speed_codes"]
 
 
 # -- tables of the lecture page --------------------------------------------------------
@@ -59,37 +66,6 @@ def show_table(frame, font="125%", index=False, digits=3):
     from IPython.display import HTML
 
     return HTML(table_html(frame, font=font, index=index, digits=digits))
-
-
-# -- map styles ----------------------------------------------------------------------
-
-AXIS_LABELS = {
-    "T": "Acceleration time $T$ [s]", "t_k": "Braking time $t_k$ [s]", "load": "Load $m_2$ [kg]",
-    "speed": "Hoisting speed $v$ [m/s]", "rope_length": "Rope length $l$ [m]",
-}
-QUANTITY_LABELS = {"psi_girder": r"Girder factor $\psi$ [-]", "psi_rope": r"Rope factor $\psi_{rope}$ [-]"}
-
-
-def increment_norm(lo, hi):
-    """Colour norm on log(ψ − 1): the dynamic part ψ − 1 grows like v/T or v/t_k.
-
-    A linear scale would spend the colours on a small corner of the map;
-    equal colour steps here are equal ratios of the dynamic increment.
-    ``lo`` and ``hi`` are the factor's range [-] (``lo`` > 1).
-    """
-    from matplotlib.colors import FuncNorm
-
-    def forward(x):
-        return np.log(np.maximum(np.asarray(x, dtype=float) - 1.0, 1e-9))
-
-    def inverse(y):
-        return 1.0 + np.exp(y)
-
-    return FuncNorm((forward, inverse), vmin=lo, vmax=hi)
-
-
-#: Contour levels offered on a map (those inside the map's range are drawn).
-CONTOUR_LEVELS = (1.01, 1.02, 1.05, 1.1, 1.15, 1.2, 1.3, 1.5, 2.0, 2.5, 3.0, 4.0)
 
 
 # -- figures -------------------------------------------------------------------------
@@ -137,8 +113,9 @@ class FactorBars(LectureFigure):
     ----------
     factors : pandas.DataFrame
         :func:`case_factors` of the parameter set.
-    girder_bars, rope_bars : BarContainer
-        Bar heights are ψ − 1 on a base of 1.
+    drawing : crane.figures.factor.BarsFigure
+        The figure's handles (:func:`crane.figures.factor.draw_bars`): ``drawing.girder_bars``,
+        ``drawing.rope_bars`` (bar heights are ψ − 1 on a base of 1).
     """
 
     case = "factors"
@@ -146,37 +123,10 @@ class FactorBars(LectureFigure):
     def __init__(self, params=None, figsize=(8.8, 4.6)):
         self.base = params or CraneParameters.from_table1()
         self.factors = case_factors(self.base)
-        fig = live_figure(figsize=figsize, margins=dict(left=0.08, right=0.98, bottom=0.2, top=0.9))
-        self._build(fig)
+        fig = live_figure(figsize=figsize)
+        self.drawing = draw_bars(fig, self.factors, rope_factor_rigid_girder(self.base), self.base.v_diz)
         super().__init__({}, fig)
         self.update()
-
-    def _build(self, fig):
-        ax = self.ax = fig.add_subplot()
-        f = self.factors
-        x = np.arange(len(f))
-        w = 0.36
-        self.girder_bars = ax.bar(x - w / 2, f["psi_girder"] - 1.0, w, bottom=1.0, color="#2c5d9e",
-                                  label=r"girder $\psi = q_{1,max}/q_{1st}$")
-        self.rope_bars = ax.bar(x + w / 2, f["psi_rope"] - 1.0, w, bottom=1.0, color="#e08a1e",
-                                label=r"rope $\psi_{rope} = S_{max}/(m_2 g)$")
-        for bars, values in ((self.girder_bars, f["psi_girder"]), (self.rope_bars, f["psi_rope"])):
-            for bar, value in zip(bars, values):
-                ax.text(bar.get_x() + bar.get_width() / 2, value + 0.012, f"{value:.3f}", ha="center",
-                        va="bottom", fontsize=12, weight="bold")
-        ax.axhline(DYNAMIC_COEFFICIENT_PAPER, color="#c0392b", ls="--", lw=2.2,
-                   label=r"paper's $\vartheta = 1.15$ (standards)")
-        k = list(f.index).index("liftoff_speed")
-        closed = rope_factor_rigid_girder(self.base)
-        ax.plot([k + w / 2], [closed], "D", color="k", ms=10,
-                label=f"rigid girder, no damping: $1 + (v/g)\\sqrt{{c_{{ue}}/m_2}}$ = {closed:.3f}")
-        ax.set_xticks(x, [SCENARIOS[key][3] for key in f.index])
-        ax.set_ylabel(label("psi"))
-        ax.set_ylim(1.0, 1.9)
-        ax.set_xlim(-0.6, len(f) - 0.4)
-        ax.grid(axis="y", lw=0.5, alpha=0.5)
-        ax.legend(loc="upper left", fontsize=10, framealpha=0.95)
-        ax.set_title(f"Dynamic factors of the three cases, Table 1 (v = {self.base.v_diz:g} m/s)")
 
     def _update(self):
         f = self.factors
@@ -203,7 +153,7 @@ class SpeedExplorer(LectureFigure):
     hanging) and braking (paper's model), and ψ_girder and ψ_rope for a
     speed-driven lift-off (rope-loaded), all with the slider rules over speed
     (:func:`factors_over_speed`), cut where the model does not apply. The
-    slider ``speed`` [m/s] moves ``code_markers`` (one point per plotted code,
+    slider ``speed`` [m/s] moves the drawing's ``code_markers`` (one point per plotted code,
     in :data:`PLOTTED_CODES` order) and ``model_markers`` (dict by series,
     values from single solves, :func:`simulated_at_speed`); the readout lists
     every code's factor at that speed (:func:`crane.analysis.standards.dynamic_factors`).
@@ -216,23 +166,18 @@ class SpeedExplorer(LectureFigure):
         ``dynamic_factors`` at the slider speed.
     simulated : dict
         :func:`simulated_at_speed` at the slider speed.
+    slack_speed : float
+        The lowest speed of the curves at which the speed-driven lift-off's rope goes slack [m/s].
+    drawing : crane.figures.factor.SpeedFigure
+        The figure's handles (:func:`crane.figures.factor.draw_speed`, moved by
+        :func:`~crane.figures.factor.show_speed`): ``code_lines``, ``model_lines``,
+        ``code_markers``, ``model_markers``, ``speed_line``, ``title``.
     """
 
     case = "factor_over_speed"
-    #: The model's series: (label, scenario key, factor, style).
-    SERIES = {
-        "lifting": (r"lifting, load hanging: girder $\psi$", "lifting", "psi_girder",
-                    dict(color="#c0392b", lw=4.0)),
-        "braking": (r"braking while lowering: girder $\psi$", "braking", "psi_girder",
-                    dict(color="#16a085", lw=4.0)),
-        "liftoff_rope": (r"lift-off, speed drive: rope $\psi_{rope}$", "liftoff_speed", "psi_rope",
-                         dict(color="k", lw=4.0)),
-        "liftoff_girder": (r"lift-off, speed drive: girder $\psi$", "liftoff_speed", "psi_girder",
-                           dict(color="k", lw=3.0, ls="--")),
-        "liftoff_force_rope": (r"lift-off, force drive: rope $\psi_{rope}$", "liftoff_force", "psi_rope",
-                               dict(color="0.45", lw=3.0, ls="-.")),
-    }
-    YLIM = (1.0, 2.8)
+    #: The model's series: (label, scenario key, factor, style) (:data:`crane.figures.factor.SPEED_SERIES`).
+    SERIES = SPEED_SERIES
+    YLIM = SPEED_YLIM
 
     def __init__(self, params=None, speed=None, figsize=(8.8, 5.0)):
         self.base = params or CraneParameters.from_table1()
@@ -245,8 +190,12 @@ class SpeedExplorer(LectureFigure):
                                    SPEED_SLIDER.max)   # the codes' axis ends at 1.5 m/s
         slider = make_slider("speed", self.base.v_diz if speed is None else speed, spec=spec,
                              layout=W.Layout(width="48em"), style={"description_width": "12em"})
-        fig = live_figure(figsize=figsize, margins=dict(left=0.075, right=0.655, bottom=0.1, top=0.93))
-        self._build(fig)
+        vs = self.curves.index.to_numpy()
+        ok = self.curves["liftoff_speed_in_model"].to_numpy()
+        end = float(vs[ok][-1])
+        self.slack_speed = float(vs[~ok & (vs > end)][0]) if (~ok & (vs > end)).any() else math.nan
+        fig = live_figure(figsize=figsize)
+        self.drawing = draw_speed(fig, self.standards, self.curves, self.slack_speed)
         super().__init__({"speed": slider}, fig)
         self.update()
 
@@ -255,79 +204,13 @@ class SpeedExplorer(LectureFigure):
         """Slider speed [m/s]."""
         return float(self.sliders["speed"].value)
 
-    def _build(self, fig):
-        import matplotlib.pyplot as plt
-
-        ax = self.ax = fig.add_subplot()
-        colours = {st.EN_13001: plt.cm.Blues(np.linspace(0.45, 0.95, 4)),
-                   st.DIN_15018: plt.cm.Greens(np.linspace(0.45, 0.95, 4))}
-        count = {st.EN_13001: 0, st.DIN_15018: 0}
-        self.code_lines = []
-        v = self.standards.index.to_numpy()
-        for code, cls in PLOTTED_CODES:
-            name = code_column(code, cls)
-            if code in colours:
-                colour = colours[code][count[code]]
-                count[code] += 1
-            else:
-                colour = {st.FEM_1001: "#e67e22", st.CMAA_70: "#8e44ad"}[code]
-            text = {st.EN_13001: f"EN 13001-2 {cls} (HD1)", st.FEM_1001: "FEM 1.001 bridge crane",
-                    st.CMAA_70: "CMAA 70", st.DIN_15018: f"DIN 15018-1 {cls}"}[code]
-            (line,) = ax.plot(v, self.standards[name], color=colour, lw=2.0, label=text)
-            self.code_lines.append(line)
-        vs = self.curves.index.to_numpy()
-        self.model_lines = {}
-        for key, (text, scenario, quantity, style) in self.SERIES.items():
-            (self.model_lines[key],) = ax.plot(vs, self.curves[f"{scenario}_{quantity}"], label=text, **style)
-        top = self.curves["lifting_psi_girder"].to_numpy()
-        top_v = float(vs[np.argmax(top > self.YLIM[1])])   # where lifting leaves the frame
-        ax.annotate(f"lifting goes on rising:\n$\\psi$ = {top[-1]:.1f} at {vs[-1]:g} m/s",
-                    xy=(top_v, self.YLIM[1]), xytext=(0.72, self.YLIM[1] - 0.04), fontsize=10,
-                    color="#c0392b", va="top", arrowprops=dict(arrowstyle="->", color="#c0392b"))
-        ok = self.curves["liftoff_speed_in_model"].to_numpy()
-        end = float(vs[ok][-1])
-        self.slack_speed = float(vs[~ok & (vs > end)][0]) if (~ok & (vs > end)).any() else math.nan
-        ax.annotate(f"speed-driven lift-off:\nrope goes slack from\n{self.slack_speed:.2f} m/s (outside the model)",
-                    xy=(end, float(self.curves["liftoff_speed_psi_rope"].to_numpy()[ok][-1])),
-                    xytext=(0.72, self.YLIM[1] - 0.36), fontsize=10, va="top",
-                    arrowprops=dict(arrowstyle="->", color="k"))
-        ax.axhline(DYNAMIC_COEFFICIENT_PAPER, color="#c0392b", ls=":", lw=2.0)
-        ax.axvline(st.PAPER_HOISTING_SPEED, color="0.35", ls=":", lw=2.0)
-        ax.text(st.PAPER_HOISTING_SPEED - 0.012, self.YLIM[1] - 0.05, "paper: 0.14 m/s", fontsize=10,
-                color="0.3", rotation=90, ha="right", va="top")
-        ax.text(1.48, DYNAMIC_COEFFICIENT_PAPER - 0.01, r"paper's $\vartheta$ = 1.15", fontsize=10,
-                color="#c0392b", ha="right", va="top")
-        self.speed_line = ax.axvline(np.nan, color="k", lw=1.2)
-        (self.code_markers,) = ax.plot([], [], "o", ms=10, mfc="white", mec="k", mew=1.8, zorder=5)
-        self.model_markers = {}
-        for key, (text, scenario, quantity, style) in self.SERIES.items():
-            (self.model_markers[key],) = ax.plot([], [], "o", ms=13, color=style["color"], mec="white",
-                                                 mew=1.5, zorder=6)
-        ax.set(xlim=(0.0, 1.5), ylim=self.YLIM, xlabel="Hoisting speed $v$ [m/s]",
-               ylabel=r"Dynamic factor $\psi$, $\varphi_2$ [-]")
-        ax.grid(True, lw=0.5, alpha=0.5)
-        codes_legend = ax.legend(handles=self.code_lines, loc="upper left", bbox_to_anchor=(1.015, 1.0),
-                                 fontsize=9, title="design codes", title_fontsize=10, frameon=False)
-        ax.add_artist(codes_legend)
-        ax.legend(handles=list(self.model_lines.values()), loc="lower left", bbox_to_anchor=(1.015, 0.0),
-                  fontsize=9, title="this model (slider rules)", title_fontsize=10, frameon=False)
-        self.title = ax.set_title("", loc="left")
-
     def _update(self):
         v = self.speed
         self.codes = st.dynamic_factors(v, rows=self.rows)
         self.simulated = simulated_at_speed(self.base, v)
         plotted = [float(self.codes.loc[(self.codes["code"] == c) & (self.codes["class"] == k), "factor"].item())
                    for c, k in PLOTTED_CODES]
-        self.code_markers.set_data(np.full(len(plotted), v), plotted)
-        self.speed_line.set_xdata([v, v])
-        for key, (_, scenario, quantity, _) in self.SERIES.items():
-            y = self.simulated[scenario][quantity]
-            self.model_markers[key].set_data([v], [y])
-        s = self.simulated
-        self.title.set_text(f"v = {v:.2f} m/s:   lifting $\\psi$ = {s['lifting']['psi_girder']:.3f}   "
-                            f"lift-off $\\psi_{{rope}}$ = {_fmt(s['liftoff_speed']['psi_rope'])}   "
-                            f"codes {min(plotted):.2f}–{max(plotted):.2f}")
+        show_speed(self.drawing, v, plotted, self.simulated)
         self.readout.value = self.readout_html()
 
     def readout_html(self):
@@ -374,10 +257,6 @@ def _axis_text(axis):
     return f"{name} {low:g}..{high:g} {MAP_AXIS_UNITS[name]}"
 
 
-def _fmt(value):
-    return "outside the model" if not np.isfinite(value) else f"{value:.3f}"
-
-
 class MapExplorer(LectureFigure):
     """A sweep map of ψ over two sliders, chosen with a dropdown (notebook 08, figure 3).
 
@@ -385,7 +264,7 @@ class MapExplorer(LectureFigure):
     paper's model) and a speed-driven lift-off over speed × rope length (rope
     ψ_rope or girder ψ, rope-loaded). Each is one
     :func:`crane.numerics.sweeps.sweep` of 50 × 50 scenarios drawn with ``pcolormesh``
-    (``mesh``, array = ψ transposed, masked outside the model), labelled
+    (``drawing.mesh``, array = ψ transposed, masked outside the model), labelled
     contour lines, the paper's 1.15 in white, ★ at Table 1, and for lift-off
     the boundary b2 v = m2 g beyond which the speed drive jerks the load off.
 
@@ -401,6 +280,10 @@ class MapExplorer(LectureFigure):
 
     Attributes
     ----------
+    drawing : crane.figures.factor.MapFigure
+        The figure's handles (:func:`crane.figures.factor.draw_map`, moved by
+        :func:`~crane.figures.factor.show_map`): ``mesh``, ``contours``, ``highlight``,
+        ``cbar``, ``star``, ``jerk_line``, ``title``.
     choice : ipywidgets.Dropdown
     sweep : Sweep
         Of the current map.
@@ -424,26 +307,10 @@ class MapExplorer(LectureFigure):
         self.choice = W.Dropdown(options=[(spec.label, key) for key, spec in MAPS.items()], value=map,
                                  description="map", style={"description_width": "4em"},
                                  layout=W.Layout(width="44em"))
-        self.mesh = self.contours = self.highlight = None
         fig = live_figure(figsize=figsize)
-        self._build(fig)
+        self.drawing = draw_map(fig, self.where)
         super().__init__({}, fig, controls=(self.choice,))
         self.update()
-
-    def _build(self, fig):
-        from matplotlib.cm import ScalarMappable
-
-        grid = fig.add_gridspec(1, 2, width_ratios=(1.0, 0.03), wspace=0.03, left=0.085, right=0.89,
-                                bottom=0.11, top=0.92)
-        self.ax = fig.add_subplot(grid[0, 0])
-        self.cax = fig.add_subplot(grid[0, 1])
-        self.ax.set_facecolor("0.82")   # masked cells (outside the model) show this grey
-        self.cbar = fig.colorbar(ScalarMappable(cmap="viridis"), cax=self.cax)
-        (self.star,) = self.ax.plot([], [], "*", ms=24, color="white", mec="k", mew=1.5, zorder=6,
-                                    label=self.where)
-        (self.jerk_line,) = self.ax.plot([], [], color="#c0392b", lw=3.0, zorder=5,
-                                         label=r"$b_2 v = m_2 g$: load jerked off (grey: outside the model)")
-        self.title = self.ax.set_title("")
 
     def compute(self, key):
         """(spec, sweep, compute time [ms]) of a map, from the cache if allowed."""
@@ -461,44 +328,14 @@ class MapExplorer(LectureFigure):
         key = self.choice.value
         self.spec, self.sweep, self.compute_ms = spec, s, _ = self.compute(key)
         self.values = values = map_values(s, spec.quantity)
-        ax = self.ax
-        for artist in (self.mesh, self.contours, self.highlight):
-            if artist is not None:
-                artist.remove()
-        lo, hi = float(values.min()), float(values.max())
-        self.mesh = ax.pcolormesh(s.x, s.y, values.T, shading="nearest", cmap="viridis",
-                                  norm=increment_norm(lo, hi), rasterized=True)
-        levels = [c for c in CONTOUR_LEVELS if lo < c < hi and c != DYNAMIC_COEFFICIENT_PAPER]
-        self.contours = labelled_contours(ax, s.x, s.y, values.T, levels, "%.2f", text_size(9), colors="k",
-                                          linewidths=1.2)
-        self.highlight = None
-        if lo < DYNAMIC_COEFFICIENT_PAPER < hi:
-            self.highlight = ax.contour(s.x, s.y, values.T, levels=[DYNAMIC_COEFFICIENT_PAPER], colors="white",
-                                        linewidths=3.0, linestyles="--")
-            ax.clabel(self.highlight, fmt="1.15 (paper)", fontsize=text_size(10), colors="white")
-        self.cbar.update_normal(self.mesh)
-        self.cbar.set_ticks([c for c in CONTOUR_LEVELS if lo <= c <= hi])
-        self.cbar.set_ticklabels([f"{c:g}" for c in CONTOUR_LEVELS if lo <= c <= hi])
-        self.cbar.set_label(QUANTITY_LABELS[spec.quantity] + r"   (colours: log of $\psi - 1$)")
-        ax.set_xlabel(AXIS_LABELS[spec.x[0]])
-        ax.set_ylabel(AXIS_LABELS[spec.y[0]])
-        ax.set_xlim(s.x[0], s.x[-1])
-        ax.set_ylim(s.y[0], s.y[-1])
         p = self.base
         ref = (getattr(p, SLIDERS[spec.x[0]].field), getattr(p, SLIDERS[spec.y[0]].field))
-        self.star.set_data([ref[0]], [ref[1]])
+        jerk = None
         if spec.case == "liftoff" and spec.drive == "speed":
             # b2 ∝ 1/l (slider rule), so b2 v = m2 g on v = m2 g l / (b2,ref l_ref)
             l = np.linspace(spec.y[1], spec.y[2], 200)
-            self.jerk_line.set_data(p.m2 * p.g * l / (p.b2 * p.l), l)
-        else:
-            self.jerk_line.set_data([], [])
-        handles = [self.star] + ([self.jerk_line] if spec.case == "liftoff" else [])
-        legend = ax.get_legend()
-        if legend is not None:
-            legend.remove()
-        ax.legend(handles=handles, loc="upper right", fontsize=text_size(9), framealpha=0.9)
-        self.title.set_text(spec.label)
+            jerk = (p.m2 * p.g * l / (p.b2 * p.l), l)
+        show_map(self.drawing, spec, s, values, ref, jerk)
         self.reference_factor = self.table1_factor()
         self.readout.value = self.readout_html()
 

@@ -268,7 +268,9 @@ function drawQuads(ctx, item) {
 
 // A legend laid out as matplotlib does (its paddings are in font sizes), at its location code.
 function drawLegend(ctx, item) {
-  const fs = item.size, t = {size: fs, weight: 'normal', style: 'normal', spacing: 1.2};
+  // paddings in the legend's font size, texts in their own (raised on the lecture page)
+  const fs = item.size, t = {size: item.text_size || fs, weight: 'normal', style: 'normal', spacing: 1.2};
+  const tt = {...t, size: item.title_size || t.size};
   const entries = item.entries;
   if (!entries.length) return null;
   const ncols = Math.max(1, Math.min(item.ncols || 1, entries.length));
@@ -281,7 +283,7 @@ function drawLegend(ctx, item) {
                                 + Math.max(...col.map(e => layoutText(ctx, {...t, lines: e.lines}).w)));
   const colH = cols.map(col => col.reduce((s, e) => s + rowH(e), 0) + (col.length - 1) * item.labelspacing * fs);
   let titleBox = null;
-  if (item.title) titleBox = layoutText(ctx, {...t, lines: item.title});
+  if (item.title) titleBox = layoutText(ctx, {...tt, lines: item.title});
   const innerW = Math.max(colW.reduce((a, b) => a + b, 0) + (ncols - 1) * item.columnspacing * fs,
                           titleBox ? titleBox.w : 0);
   const innerH = Math.max(...colH) + (titleBox ? titleBox.h + item.labelspacing * fs : 0);
@@ -302,7 +304,7 @@ function drawLegend(ctx, item) {
   }
   let top = y + pad;
   if (titleBox) {
-    drawText(ctx, {...t, lines: item.title, x: x + W / 2, y: top, ha: 'center', va: 'top', color: '#000'});
+    drawText(ctx, {...tt, lines: item.title, x: x + W / 2, y: top, ha: 'center', va: 'top', color: '#000'});
     top += titleBox.h + item.labelspacing * fs;
   }
   let cx = x + pad;
@@ -405,12 +407,13 @@ function render({model, el}) {
   canvas.setAttribute('role', 'img');
   box.appendChild(canvas);
   box.style.position = 'relative';
+  let scale = 1;  // CSS pixels per scene pixel (model 'fit': the lecture page)
   const note = document.createElement('div');
   note.className = 'crane-figure-note';
   note.style.cssText = `font: 12px ${FONT}; line-height: 1.3; color: #8a4b00; margin: 2px 0; white-space: normal;`;
   box.appendChild(note);
   el.appendChild(box);
-  const nav = navigation(model, box, el, canvas, () => scene);  // its buttons under the figure's box
+  const nav = navigation(model, box, el, canvas, () => scene, () => scale);  // its buttons under the figure's box
   let unknownNote = '';
   function showNote() {
     const text = [model.get('notice') || '', unknownNote].filter(Boolean).join(' ');
@@ -420,20 +423,39 @@ function render({model, el}) {
   const off = document.createElement('canvas');
   let frames = 0, scene = model.get('first_scene'), pending = null;
 
+  // The lecture page ('fit'): as wide as the output area, keeping the aspect, and no taller than
+  // the screen leaves below the controls above the figure; the height never makes it smaller than
+  // its own size (its text would fall below the page's), the width does (else it is cut off).
+  function fitScale(w, h) {
+    if (!model.get('fit') || !el.isConnected) return 1;
+    const out = el.closest('.jp-OutputArea-output') || el.parentElement;
+    const width = out ? out.clientWidth - 8 : w;
+    let above = 0;
+    for (let n = el.previousElementSibling; n; n = n.previousElementSibling) above += n.offsetHeight;
+    const tools = 34;  // the zoom bar and the note under the figure
+    const sx = width / w, sy = (window.innerHeight - above - tools - 16) / h;
+    const s = Math.min(sx, Math.max(1, sy));
+    return s > 0.2 && Number.isFinite(s) ? Math.round(s * 1000) / 1000 : 1;
+  }
+
   function draw() {
     if (!scene || !scene.items) return;
     const dpr = window.devicePixelRatio || 1;
     const w = Math.round(scene.width), h = Math.round(scene.height);
+    scale = fitScale(w, h);
+    const cw = Math.round(w * scale), ch = Math.round(h * scale);
     for (const c of [canvas, off]) {
-      if (c.width !== Math.round(w * dpr) || c.height !== Math.round(h * dpr)) {
-        c.width = Math.round(w * dpr); c.height = Math.round(h * dpr);
+      if (c.width !== Math.round(cw * dpr) || c.height !== Math.round(ch * dpr)) {
+        c.width = Math.round(cw * dpr); c.height = Math.round(ch * dpr);
       }
     }
-    canvas.style.width = `${w}px`; canvas.style.height = `${h}px`;
-    box.style.width = `${w}px`;
+    canvas.style.width = `${cw}px`; canvas.style.height = `${ch}px`;
+    box.style.width = `${cw}px`;
+    box.dataset.scale = String(scale);  // CSS pixels per pixel of the figure
+    box.dataset.sceneWidth = String(w);
     const start = performance.now();
     const octx = off.getContext('2d');
-    octx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    octx.setTransform(dpr * scale, 0, 0, dpr * scale, 0, 0);
     const {texts, unknown} = paint(octx, scene);
     const seen = unknown.length ? `Not drawn by this view (reload the page): ${[...new Set(unknown)].join(', ')}.` : '';
     if (seen !== unknownNote) { unknownNote = seen; showNote(); }
@@ -483,18 +505,32 @@ function render({model, el}) {
   model.on('msg:custom', onMessage);
   model.on('change:notice', showNote);
   showNote();
+  // a fitted figure follows its output area's width (a window resized, a page laid out later)
+  let resized = null;
+  const onResize = () => {
+    if (!model.get('fit') || !scene) return;
+    const w = Math.round(scene.width), h = Math.round(scene.height);
+    if (Math.abs(fitScale(w, h) - scale) > 0.002) schedule();
+  };
+  if (typeof ResizeObserver !== 'undefined') {  // the view's own element: laid out once it is on the page
+    resized = new ResizeObserver(onResize);
+    resized.observe(el);
+  }
+  window.addEventListener('resize', onResize);
+  model.on('change:fit', schedule);
   box.__cranePaint = draw;  // for the benchmark of the paint alone
   const unforward = forwardInputs(model);
   draw();
   model.send({kind: 'resend'});  // the figure as it is now, which may be newer than the first scene
-  return () => { model.off('msg:custom', onMessage); model.off('change:notice', showNote); unforward(); nav(); };
+  return () => { model.off('msg:custom', onMessage); model.off('change:notice', showNote); model.off('change:fit', schedule);
+                 window.removeEventListener('resize', onResize); if (resized) resized.disconnect(); unforward(); nav(); };
 }
 
 // Zoom, pan and home, as Matplotlib's toolbar: a button chooses the mode; in "zoom" a rectangle
 // dragged over an axes zooms into it, in "pan" a drag moves the view; a double-click (or the
 // home button) gives the explorer's own limits back. The kernel sets the limits (so sliders keep
 // the zoom and an export shows it) and sends the new scene; this only draws the rectangle.
-function navigation(model, box, el, canvas, currentScene) {
+function navigation(model, box, el, canvas, currentScene, currentScale) {
   const bar = document.createElement('div');
   bar.className = 'crane-figure-tools';
   bar.style.cssText = `font: 12px ${FONT}; line-height: 1.2; display: flex; gap: 4px; margin: 2px 0;`;
@@ -532,7 +568,9 @@ function navigation(model, box, el, canvas, currentScene) {
     }
     return -1;
   };
-  const point = e => { const r = canvas.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
+  // in the scene's pixels (the canvas may be shown scaled: 'fit')
+  const point = e => { const r = canvas.getBoundingClientRect(), k = currentScale() || 1;
+                       return [(e.clientX - r.left) / k, (e.clientY - r.top) / k]; };
   let drag = null;
   const down = e => {
     if (!mode || e.button !== 0) return;
@@ -548,8 +586,9 @@ function navigation(model, box, el, canvas, currentScene) {
     if (mode === 'zoom') {
       const a = currentScene().axes[drag.k];
       const cx = Math.min(Math.max(x, a[0]), a[0] + a[2]), cy = Math.min(Math.max(y, a[1]), a[1] + a[3]);
-      Object.assign(rect.style, {display: 'block', left: `${Math.min(drag.x, cx)}px`, top: `${Math.min(drag.y, cy)}px`,
-                                 width: `${Math.abs(cx - drag.x)}px`, height: `${Math.abs(cy - drag.y)}px`});
+      const k = currentScale() || 1;
+      Object.assign(rect.style, {display: 'block', left: `${k * Math.min(drag.x, cx)}px`, top: `${k * Math.min(drag.y, cy)}px`,
+                                 width: `${k * Math.abs(cx - drag.x)}px`, height: `${k * Math.abs(cy - drag.y)}px`});
       drag.cx = cx; drag.cy = cy;
     } else if (performance.now() - drag.sent > 40) {  // the view follows the hand, a message a frame or two
       model.send({kind: 'pan', axes: drag.k, by: [x - drag.lastX, y - drag.lastY]});

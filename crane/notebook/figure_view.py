@@ -29,7 +29,8 @@ of ``inputs`` moved (sent at once, as the hand moves it). Zoom and pan, as Matpl
 toolbar does them (the view's buttons, a rectangle dragged, a drag to pan, a double-click
 for home): ``{"kind": "zoom", "axes", "box": [x0, y0, x1, y1]}`` (a rectangle in the scene's
 pixels), ``{"kind": "pan", "axes", "by": [dx, dy]}`` (pixels), ``{"kind": "home", "axes"}``
-(``axes``: an index into the figure's axes, or -1 for all of them with ``home``).
+(``axes``: an index into the figure's axes, or -1 for all of them with ``home``). Positions
+are in the scene's pixels also when the view shows the figure scaled (``fit``).
 
 A zoomed axes keeps its limits while the sliders move: the explorer's update sets the limits
 it wants, and :meth:`FigureView.show` puts the zoomed ones back before the scene is made (and
@@ -101,6 +102,11 @@ class FigureView(anywidget.AnyWidget):
     #: One line under the figure naming what the browser shows as Matplotlib's picture instead
     #: of drawing it live (the scene's ``pictures``), or cannot show (``skipped``); empty when none.
     notice = traitlets.Unicode("").tag(sync=True)
+    #: True on the lecture page: the view scales the figure to the width of its output area (up
+    #: or down), keeping its aspect, and no taller than what the screen leaves below the
+    #: controls above it (never below its own size for the height: its text would shrink below
+    #: the page's). Else the figure is shown at its own size, pixel for pixel.
+    fit = traitlets.Bool(False).tag(sync=True)
 
     def __init__(self, fig, send=True, **kwargs):
         super().__init__(**kwargs)

@@ -16,22 +16,26 @@ rope's damping ratio in :mod:`crane.analysis.damping`, the sympy mass matrix
 and the LaTeX printer in :mod:`crane.physics.derivation`, the drum stop in
 :func:`crane.physics.model.drum_stop_estimate`.
 
-Each figure is built once; a slider change re-solves and updates the artists
-in place (:class:`crane.notebook.widgets.LiveFigure`).
+Each figure is drawn once by the figures layer (:mod:`crane.figures.forces`: ``draw_decay``,
+``draw_identity``, ``draw_forces``); a slider change re-solves here and moves its artists there
+(``show_decay``, ``show_identity``, ``show_forces``; :class:`crane.notebook.widgets.LiveFigure`).
 """
 import numpy as np
 
 from crane.analysis.damping import with_girder_damping
 from crane.analysis.forces import (brake_force_for_stop, drive_force_for_speed, drum_speed_at_T,
                                    girder_equation_check, value_at)
+from crane.figures.forces import (IDENTITY_FLOOR_MM, draw_decay, draw_forces, draw_identity, show_decay,
+                                  show_forces, show_identity)
 from crane.figures.plotting import live_figure
 from crane.numerics.solvers import solve
 from crane.params.parameters import CraneParameters
+from crane.params.sliders import SLIDER_REGISTRY
 from crane.params.units import KN, MM
 from crane.physics.decay import decrement_from_damping_ratio, free_decay, measure_log_decrement
 from crane.physics.formulas import damping_ratio, drive_force, log_decrement
 from crane.physics.model import drum_stop_estimate
-from crane.notebook.widgets import SLIDERS, LiveFigure, SliderSpec, make_slider, readout_table
+from crane.notebook.widgets import SLIDERS, LiveFigure, make_slider
 
 
 class _SpecSliders(LiveFigure):
@@ -51,8 +55,8 @@ class _SpecSliders(LiveFigure):
 DAMPING_SLIDERS = {
     # step 0.001: the browser shows Table 1's ζ = 0.50395 as 0.504 (the grid point nearest it is
     # the exact start value, LiveFigure._start_value), not as 0.505 with b1 = 12.02 kN s/m
-    "zeta": SliderSpec("girder damping ratio ζ", "-", 0.005, 0.70, 0.001, fmt=".3f"),
-    "m1": SliderSpec("girder mass m1", "kg", 25.0, 300.0, 5.0, fmt=".0f"),
+    "zeta": SLIDER_REGISTRY["zeta"],
+    "m1": SLIDER_REGISTRY["m1"],
 }
 
 
@@ -81,9 +85,10 @@ class DampingExplorer(_SpecSliders):
 
     Attributes
     ----------
-    lines : dict of Line2D
+    drawing : crane.figures.forces.DecayFigure
+        The figure's handles (:func:`~crane.figures.forces.draw_decay`): ``drawing.lines``
         ``"decay"``, ``"peaks"``, ``"envelope"`` (linear panel) and
-        ``"log_decay"``, ``"log_peaks"``, ``"log_fit"`` (logarithmic panel).
+        ``"log_decay"``, ``"log_peaks"``, ``"log_fit"`` (logarithmic panel), ``drawing.axes``.
     measurement : DecayMeasurement
     b1_true, b1_eq4, b1_exact : float
         [N s/m].
@@ -91,6 +96,7 @@ class DampingExplorer(_SpecSliders):
     """
 
     case = "decay"
+    KEY_ROWS = {0: "ζ, b<sub>1</sub>:", 4: "lifting ψ:"}
     specs = DAMPING_SLIDERS
     REL_FLOOR = 1e-10  # smallest peak measured, relative to x0
 
@@ -102,30 +108,8 @@ class DampingExplorer(_SpecSliders):
         self.x0 = p.q1_static if x0 is None else float(x0)
         sliders = {"zeta": make_slider("zeta", zeta, spec=DAMPING_SLIDERS["zeta"]),
                    "m1": make_slider("m1", p.m1, spec=DAMPING_SLIDERS["m1"])}
-        fig, (ax, ax_log) = live_figure(2, 1, (8.5, 4.8), margins=dict(left=0.1, right=0.97, bottom=0.11, top=0.94, hspace=0.12),
-                                    sharex=True)
-        x0_mm = self.x0 * MM
-        self.lines = {}
-        (self.lines["decay"],) = ax.plot([], [], color="C0", lw=1.8, label="girder deflection $x(t)$")
-        (self.lines["envelope"],) = ax.plot([], [], color="0.5", ls=":", lw=1.2,
-                                            label=r"envelope $\pm x_0 e^{-\zeta\omega_n t}/\sqrt{1-\zeta^2}$")
-        (self.lines["peaks"],) = ax.plot([], [], "o", color="C3", ms=6, label="peaks found")
-        ax.axhline(0.0, color="0.7", lw=0.8)
-        ax.set_ylabel("Deflection from rest $x$ [mm]")
-        ax.set_ylim(-1.1 * x0_mm, 1.5 * x0_mm)
-        ax.legend(loc="upper right", fontsize=9, ncols=3)
-        ax.set_title("Free decay of the girder released from $x_0$", fontsize=11)
-        (self.lines["log_decay"],) = ax_log.semilogy([], [], color="C0", lw=1.2, label="$|x(t)|$")
-        (self.lines["log_fit"],) = ax_log.semilogy([], [], color="C3", ls="--", lw=1.2,
-                                                   label=r"$x_k = x_1 e^{-(k-1)\delta}$")
-        (self.lines["log_peaks"],) = ax_log.semilogy([], [], "o", color="C3", ms=6, label="peaks found")
-        ax_log.set_xlim(0.0, self.t[-1])
-        ax_log.set_xlabel("Time $t$ [s]")
-        ax_log.set_ylabel("$|x|$ [mm] (log scale)")
-        ax_log.legend(loc="lower left", fontsize=9)
-        for a in (ax, ax_log):
-            a.grid(True, alpha=0.3)
-        self.axes = (ax, ax_log)
+        fig = live_figure(figsize=(8.5, 4.8))
+        self.drawing = draw_decay(fig, self.x0, self.t[-1])
         super().__init__(sliders, fig)
         self.update()
 
@@ -146,22 +130,13 @@ class DampingExplorer(_SpecSliders):
         self.delta_eq4 = float(log_decrement(b1, m1, c1))  # what eq. (4) assigns to b1: 2πζ
         self.result = solve(with_girder_damping(self.params, zeta, m1), "lifting")
         self.psi_lifting = self.result.summary.psi_girder
-        envelope = self.x0 * np.exp(-zeta * np.sqrt(c1 / m1) * self.t) / np.sqrt(1.0 - zeta**2) * MM
-        self.lines["decay"].set_data(self.t, x * MM)
-        self.lines["envelope"].set_data(np.r_[self.t, np.nan, self.t], np.r_[envelope, np.nan, -envelope])
-        self.lines["peaks"].set_data(meas.t_peaks, meas.x_peaks * MM)
-        self.lines["log_decay"].set_data(self.t, np.abs(x) * MM)
-        self.lines["log_peaks"].set_data(meas.t_peaks, meas.x_peaks * MM)
-        k = np.arange(meas.t_peaks.size)
-        self.lines["log_fit"].set_data(meas.t_peaks, meas.x_peaks[0] * np.exp(-k * meas.delta) * MM)
-        x0_mm = self.x0 * MM
-        self.axes[1].set_ylim(min(1e-7 * x0_mm, 0.2 * float(meas.x_peaks.min()) * MM), 2.0 * x0_mm)
-        self.axes[0].set_title(f"Free decay of the girder released from $x_0$ = {self.x0 * MM:.3f} mm "
-                               f"(ζ = {zeta:.3f}, $f_n$ = {np.sqrt(c1 / m1) / (2 * np.pi):.1f} Hz)", fontsize=11)
+        omega_n = np.sqrt(c1 / m1)
+        envelope = self.x0 * np.exp(-zeta * omega_n * self.t) / np.sqrt(1.0 - zeta**2)
+        show_decay(self.drawing, self.t, x, envelope, meas, self.x0, zeta, omega_n / (2 * np.pi))
         # rounded first (+ 0.0 turns −0.0 into 0.0) so that round-off never shows as "-0.0 %"
         err4 = round(100.0 * (self.b1_eq4 / b1 - 1.0), 1) + 0.0
         errx = round(100.0 * (self.b1_exact / b1 - 1.0), 1) + 0.0
-        self.readout.value = readout_table([
+        self.show_readout([
             ("girder: ζ, b1 = 2ζ√(c1 m1)", f"ζ = {zeta:.3f}, b1 = {b1 / 1e3:.2f} kN s/m ({b1 / 1e5:.4f} kN s/cm)"),
             (f"δ measured on {meas.t_peaks.size} peaks", f"{meas.delta:.3f}  (exact 2πζ/√(1−ζ²) = "
                                                           f"{self.delta_exact:.3f}; eq. (4) assumes 2πζ = {self.delta_eq4:.3f})"),
@@ -200,43 +175,25 @@ class GirderIdentityExplorer(LiveFigure):
 
     Attributes
     ----------
-    lines : dict of Line2D
+    drawing : crane.figures.forces.IdentityFigure
+        The figure's handles (:func:`~crane.figures.forces.draw_identity`): ``drawing.lines``
         ``"paper"``, ``"girder"``, ``"rope"`` (top), ``"diff_paper"``,
-        ``"diff_rope"`` (bottom).
+        ``"diff_rope"`` (bottom), ``drawing.axes``.
     checks : dict
         ``"paper"`` and ``"rope-loaded"``: the dicts of :func:`crane.analysis.forces.girder_equation_check`.
     """
 
     case = "lifting"
-    FLOOR_MM = 1e-16  # where exact agreement is drawn on the log scale
+    KEY_ROWS = {1: "paper's model, max |Δq<sub>1</sub>|, ψ:"}
+    FLOOR_MM = IDENTITY_FLOOR_MM  # where exact agreement is drawn on the log scale
 
     def __init__(self, params=None, rope_length=None, t_end=2.0, dt=5e-4):
         self.params = params or CraneParameters.from_table1()
         self.t_end, self.dt = t_end, dt
         rope_length = self.params.l if rope_length is None else rope_length
         sliders = {"rope_length": make_slider("rope_length", rope_length)}
-        fig, (ax, ax_d) = live_figure(2, 1, (8.5, 4.8), margins=dict(left=0.1, right=0.97, bottom=0.11, top=0.945, hspace=0.1),
-                                   sharex=True, height_ratios=(3, 2))
-        self.lines = {}
-        (self.lines["paper"],) = ax.plot([], [], color="C0", lw=3.0, alpha=0.6,
-                                         label="paper's model, 3 masses")
-        (self.lines["girder"],) = ax.plot([], [], color="k", ls="--", lw=1.2,
-                                          label=r"girder alone: $m_1\ddot q_1+b_1\dot q_1+c_1q_1=F_p$")
-        (self.lines["rope"],) = ax.plot([], [], color="C1", lw=1.6, label="rope-loaded variant (extension)")
-        ax.axhline(self.params.q1_static * MM, color="0.5", ls=":", lw=1, label="static $q_{1st}$")
-        ax.set_ylabel("Girder deflection $q_1$ [mm]")
-        ax.legend(loc="upper right", fontsize=9)
-        ax.set_title("Lifting: girder deflection", fontsize=11)
-        (self.lines["diff_paper"],) = ax_d.semilogy([], [], color="C0", lw=1.4, label="paper's model")
-        (self.lines["diff_rope"],) = ax_d.semilogy([], [], color="C1", lw=1.4, label="rope-loaded variant")
-        ax_d.set_ylim(self.FLOOR_MM / 3, 10.0)
-        ax_d.set_xlim(0.0, t_end)
-        ax_d.set_xlabel("Time $t$ [s]")
-        ax_d.set_ylabel(r"$|q_{1,\mathrm{model}} - q_{1,\mathrm{girder}}|$ [mm]")
-        ax_d.legend(loc="lower right", fontsize=9)
-        for a in (ax, ax_d):
-            a.grid(True, alpha=0.3)
-        self.axes = (ax, ax_d)
+        fig = live_figure(figsize=(8.5, 4.8))
+        self.drawing = draw_identity(fig, self.params.q1_static, t_end)
         super().__init__(sliders, fig)
         self.update()
 
@@ -250,19 +207,9 @@ class GirderIdentityExplorer(LiveFigure):
         rope = girder_equation_check(p, "rope-loaded", t_end=self.t_end, dt=self.dt)
         self.checks = {"paper": paper, "rope-loaded": rope}
         self.result = paper["result"]
-        t = paper["t"]
-        self.lines["paper"].set_data(t, paper["q1_model"] * MM)
-        self.lines["girder"].set_data(t, paper["q1_girder"] * MM)
-        self.lines["rope"].set_data(t, rope["q1_model"] * MM)
-        floor = self.FLOOR_MM
-        self.lines["diff_paper"].set_data(t, np.maximum(np.abs(paper["q1_model"] - paper["q1_girder"]) * MM, floor))
-        self.lines["diff_rope"].set_data(t, np.maximum(np.abs(rope["q1_model"] - rope["q1_girder"]) * MM, floor))
-        ys = np.r_[paper["q1_model"], rope["q1_model"]] * MM
-        lo, hi = float(ys.min()), float(ys.max())
-        pad = 0.08 * (hi - lo)
-        self.axes[0].set_ylim(lo - pad, hi + 2.5 * pad)
+        show_identity(self.drawing, paper, rope)
         sp, sr = paper["result"].summary, rope["result"].summary
-        self.readout.value = readout_table([
+        self.show_readout([
             ("rope: l, c_ue = E_u A_u / l", f"{p.l:.2f} m, {p.c_ue / 1e5:.2f} kN/cm"),
             ("paper's model: max |Δq1|, ψ", f"{paper['max_diff'] * MM:.1e} mm, ψ = {sp.psi_girder:.3f}"),
             ("rope-loaded: max |Δq1|, ψ", f"{rope['max_diff'] * MM:.3f} mm, ψ = {sr.psi_girder:.3f}"),
@@ -295,11 +242,13 @@ class ForcesExplorer(LiveFigure):
 
     Attributes
     ----------
-    lines : dict of Line2D
+    drawing : crane.figures.forces.ForcesFigure
+        The figure's handles (:func:`~crane.figures.forces.draw_forces`): ``drawing.lines``
         ``"F_p"``, ``"F_p_needed"``, ``"q3dot_lift"``, ``"v_target_lift"``,
         ``"momentum_T"`` (marker), ``"F_k"`` (simulated force on the rope:
         F_k while the brake slips, then its holding force), ``"F_k_needed"``,
-        ``"q3dot_brake"``, ``"intended_brake"`` (v(1 − t/t_k)), ``"stop"`` (marker).
+        ``"q3dot_brake"``, ``"intended_brake"`` (v(1 − t/t_k)), ``"stop"`` (marker);
+        ``drawing.axes`` (2 × 2), ``drawing.q_lines``, ``drawing.T_lines``, ``drawing.tk_lines``.
     lifting, braking : Result
     values : dict
         The readout's numbers in SI (``F_din``, ``F_k``, ``v_T_momentum``,
@@ -308,6 +257,7 @@ class ForcesExplorer(LiveFigure):
     """
 
     case = "forces"
+    KEY_ROWS = {0: "F<sub>din</sub> | F<sub>k</sub>:", 4: "drum stops (balance | simulated | t<sub>k</sub>):"}
 
     def __init__(self, params=None, dt=1e-3):
         self.params = params or CraneParameters.from_table1()
@@ -315,39 +265,8 @@ class ForcesExplorer(LiveFigure):
         p = self.params
         sliders = {"T": make_slider("T", p.T), "t_k": make_slider("t_k", p.t_k),
                    "speed": make_slider("speed", p.v_diz)}
-        fig, axes = live_figure(2, 2, (8.8, 4.8), margins=dict(left=0.07, right=0.985, bottom=0.11, top=0.95,
-                                                         wspace=0.2, hspace=0.1), sharex="col")
-        (af, ab), (vf, vb) = axes
-        self.lines = {}
-        (self.lines["F_p"],) = af.plot([], [], color="C0", lw=2.0, label="$F_p$, eq. (5), held at $Q$ after $T$")
-        (self.lines["F_p_needed"],) = af.plot([], [], color="C2", ls="--", lw=1.4,
-                                              label=r"$F_p$ with $F_{din}=\frac{3}{2}(m_2+m_3)v/T$")
-        self.q_lines = [af.axhline(p.Q * KN, color="0.5", ls=":", lw=1, label="$Q = m_2 g$"),
-                        ab.axhline(p.Q * KN, color="0.5", ls=":", lw=1, label="$Q = m_2 g$")]
-        self.T_lines = [af.axvline(p.T, color="0.6", lw=0.8), vf.axvline(p.T, color="0.6", lw=0.8)]
-        af.set_title("Lifting: drive force", fontsize=11)
-        (self.lines["q3dot_lift"],) = vf.plot([], [], color="C0", lw=2.0, label=r"$\dot q_3$, paper's model")
-        (self.lines["v_target_lift"],) = vf.plot([], [], color="k", ls="--", lw=1.0, label="hoisting speed $v$")
-        (self.lines["momentum_T"],) = vf.plot([], [], "D", color="C3", ms=7,
-                                              label=r"momentum balance: $\frac{2}{3}F_{din}T/(m_2+m_3)$")
-        (self.lines["F_k"],) = ab.plot([], [], color="C1", lw=2.0, label="brake: $F_k$, then holding force")
-        (self.lines["F_k_needed"],) = ab.plot([], [], color="C2", ls="--", lw=1.4,
-                                              label=r"$F_k = m_2g+(m_2+m_3)v/t_k$")
-        ab.set_title("Lowering: brake force", fontsize=11)
-        (self.lines["q3dot_brake"],) = vb.plot([], [], color="C1", lw=2.0, label=r"$\dot q_3$, paper's model")
-        (self.lines["intended_brake"],) = vb.plot([], [], color="k", ls="--", lw=1.0,
-                                                  label="stop in $t_k$ (intended)")
-        (self.lines["stop"],) = vb.plot([], [], "D", color="C3", ms=7, label="drum stops (simulated)")
-        self.tk_lines = [ab.axvline(p.t_k, color="0.6", lw=0.8), vb.axvline(p.t_k, color="0.6", lw=0.8)]
-        for a in (af, ab):
-            a.set_ylabel("Force on the rope [kN]")
-        for a in (vf, vb):
-            a.set_ylabel(r"Drum speed $\dot q_3$ [m/s]")
-            a.set_xlabel("Time $t$ [s]")
-        for a in axes.flat:
-            a.grid(True, alpha=0.3)
-            a.legend(loc="upper right", fontsize=8.5)
-        self.axes = axes
+        fig = live_figure(figsize=(8.8, 4.8))
+        self.drawing = draw_forces(fig, p)
         super().__init__(sliders, fig)
         self.update()
 
@@ -372,39 +291,15 @@ class ForcesExplorer(LiveFigure):
         v_settled = float(lift.x[5, -1])  # F_p = Q after T: the momentum is conserved
         stop_sim = brake.summary.drum_stop_s
         t = lift.t
-        self.lines["F_p"].set_data(t, drive_force(t, p.Q, p.F_din, p.T) * KN)
-        self.lines["F_p_needed"].set_data(t, drive_force(t, p.Q, F_needed, p.T) * KN)
-        self.lines["q3dot_lift"].set_data(t, lift.x[5])
-        self.lines["v_target_lift"].set_data([0.0, t_lift], [v, v])
-        self.lines["momentum_T"].set_data([p.T], [v_T])
-        tb = brake.t
-        self.lines["F_k"].set_data(tb, brake.hoist_force * KN)
-        self.lines["F_k_needed"].set_data([0.0, p.t_k, p.t_k, t_brake],
-                                          np.array([Fk_needed, Fk_needed, p.Q, p.Q]) * KN)
-        self.lines["q3dot_brake"].set_data(tb, brake.x[5])
-        self.lines["intended_brake"].set_data([0.0, p.t_k, t_brake], [v, 0.0, 0.0])
-        self.lines["stop"].set_data([stop_sim] if stop_sim is not None else [], [0.0] if stop_sim is not None else [])
-        for line in self.T_lines:
-            line.set_xdata([p.T, p.T])
-        for line in self.tk_lines:
-            line.set_xdata([p.t_k, p.t_k])
-        (af, ab), (vf, vb) = self.axes
-        af.set_xlim(0.0, t_lift)
-        ab.set_xlim(0.0, t_brake)
-        forces_l = np.r_[p.Q, p.Q + p.F_din, p.Q + F_needed] * KN
-        af.set_ylim(0.95 * forces_l.min(), forces_l.min() + 1.35 * (forces_l.max() - forces_l.min()))
-        fb = brake.hoist_force * KN
-        lo, hi = min(fb.min(), p.Q * KN), max(fb.max(), Fk_needed * KN)
-        ab.set_ylim(lo - 0.05 * (hi - lo), hi + 0.45 * (hi - lo))
-        top_l = max(lift.x[5].max(), v, v_T)
-        vf.set_ylim(-0.05 * top_l, 1.45 * top_l)
-        vb.set_ylim(-0.05 * v, 1.45 * v)
+        show_forces(self.drawing, p, lift, brake, F_p=drive_force(t, p.Q, p.F_din, p.T),
+                    F_p_needed=drive_force(t, p.Q, F_needed, p.T), F_din_needed=F_needed,
+                    F_k_needed=Fk_needed, v_T=v_T, t_lift=t_lift, t_brake=t_brake)
         self.values = {"F_din": p.F_din, "F_k": p.F_k, "v_T_momentum": v_T, "v_T_simulated": v_T_sim,
                        "v_settled_simulated": v_settled,
                        "F_din_needed": F_needed, "F_k_needed": Fk_needed,
                        "stop_predicted": stop_pred, "stop_simulated": stop_sim}
         stop_text = f"{stop_sim:.2f} s" if stop_sim is not None else "not within the run"
-        self.readout.value = readout_table([
+        self.show_readout([
             ("F_din = (v/T)(m2 + J_d) | F_k = m2 g + (v/t_k)(m2 + J_k)",
              f"{p.F_din * KN:.3f} kN | {p.F_k * KN:.3f} kN"),
             ("lifting: drum speed, momentum balance | simulated at T | at the end | target v",

@@ -27,22 +27,22 @@ change re-solves (exact solver, about 1-2 ms) and moves the artists with
 """
 import math
 
-from matplotlib.ticker import MaxNLocator
 import numpy as np
 
 from crane.analysis.motion import (RK4_STEPS_MS, RK4_WINDOW_S, braking_height, braking_masses, convergence,
                                    girder_stress, ground_advice, ground_clearance, lifting_clearance,
                                    lifting_reference_peak, rk4_versus_exact)
 from crane.analysis.stress import SIGMA_BRAKING_PAPER, SIGMA_LIFTING_PAPER
-from crane.figures.plotting import fit_y, label, lecture_mode, live_figure, screen
-from crane.figures.report import ZOOM_S
+from crane.figures.plotting import live_figure
+from crane.figures.motion import draw_motion, motion_title, show_motion
+from crane.figures.rk4 import draw_rk4, show_rk4
 from crane.numerics.rk4_stability import max_amplification, stiffest_mode
 from crane.numerics.solvers import default_t_end, solve
-from crane.params.errors import CraneInputError, check_in_range
+from crane.params.errors import CraneInputError, check_choice, check_in_range
 from crane.params.parameters import CraneParameters
 from crane.params.units import KN, MM, MPA
-from crane.physics.model import CraneModel, check_choice, drum_stop_estimate
-from crane.notebook.widgets import SLIDERS, LiveFigure, make_slider, readout_table, slider_specs
+from crane.physics.model import CraneModel, drum_stop_estimate
+from crane.notebook.widgets import SLIDERS, LiveFigure, make_slider, slider_specs
 
 #: The paper's model and the extension, as shown on the toggle.
 VARIANT_LABELS = {
@@ -72,6 +72,7 @@ class MotionExplorer(LiveFigure):
     """
 
     case = "lifting"
+    KEY_ROWS = {2: "ψ =", 0: "q<sub>1,max</sub> ="}
     slider_names = ()
     #: A lifting run lasts whole steps of this [s], so that most moves of T keep the time axis.
     AXIS_STEP_S = 1.5
@@ -132,93 +133,18 @@ class MotionExplorer(LiveFigure):
 
     # -- figure -----------------------------------------------------------------
     def _build(self, fig):
-        grid = fig.add_gridspec(2, 3, height_ratios=(1.25, 1.0), left=0.085, right=0.93, bottom=0.115,
-                                top=0.84 if lecture_mode() else 0.87, wspace=0.5,
-                                # room between the rows for the top's time label and the rope panel's label
-                                hspace=0.8 if lecture_mode() else 0.7)
-        self.ax_q1 = fig.add_subplot(grid[0, :2])
-        self.ax_zoom = fig.add_subplot(grid[0, 2])
-        self.ax_S = fig.add_subplot(grid[1, 0])
-        self.ax_q2 = fig.add_subplot(grid[1, 1])
-        self.ax_drum = fig.add_subplot(grid[1, 2])
-        self.ax_q3 = self.ax_drum.twinx()
-        ref = screen(self.reference)
-        grey = dict(color="0.65", lw=1.2, label="Table 1, paper's model" if self.is_table1
-                    else "the crane's values, paper's model")
-        for ax in (self.ax_q1, self.ax_zoom):
-            ax.plot(ref["t"], ref["q1"], **grey)
-        (self.q1_line,) = self.ax_q1.plot([], [], color="C0", lw=1.8, label="$q_1(t)$")
-        self.static_line = self.ax_q1.axhline(np.nan, color="0.3", ls="--", lw=1, label="static $q_{1st}$")
-        (self.peak_marker,) = self.ax_q1.plot([], [], "v", color="C3", ms=8, label="peak")
-        (self.zoom_line,) = self.ax_zoom.plot([], [], color="C0", lw=1.8)
-        self.zoom_static = self.ax_zoom.axhline(np.nan, color="0.3", ls="--", lw=1)
-        (self.zoom_peak,) = self.ax_zoom.plot([], [], "v", color="C3", ms=8)
-        (self.S_line,) = self.ax_S.plot([], [], color="C1", lw=1.5, label="$S(t)$")
-        self.weight_line = self.ax_S.axhline(np.nan, color="0.3", ls="--", lw=1, label="$m_2 g$")
-        (self.q2_line,) = self.ax_q2.plot([], [], color="C2", lw=1.5)
-        (self.q3dot_line,) = self.ax_drum.plot([], [], color="C4", lw=1.5, label=r"$\dot q_3$")
-        (self.q3_line,) = self.ax_q3.plot([], [], color="C5", lw=1.2, ls="-.", label="$q_3$")
-
-        self.ax_q1.set(xlabel=label("t"), ylabel=label("q1"))
-        self.ax_q1.legend(loc="upper right", fontsize="small", ncols=2)
-        self.ax_zoom.set(xlabel=label("t"), ylabel=label("q1"), xlim=(0, ZOOM_S),
-                         title=f"first {ZOOM_S:g} s")
-        self.ax_S.set(xlabel=label("t"), ylabel=label("S"))
-        self.weight_text = self.ax_S.annotate("$m_2 g$", (1.0, np.nan), xycoords=("axes fraction", "data"),
-                                              xytext=(-4, 3), textcoords="offset points", ha="right",
-                                              va="bottom", color="0.3", fontsize="small")
-        self.ax_q2.set(xlabel=label("t"), ylabel=label("q2"))
-        self.ax_drum.set_xlabel(label("t"))
-        self.ax_drum.set_ylabel(label("q3_dot"), color="C4")
-        self.ax_q3.set_ylabel(label("q3"), color="C5")
-        # no legend: the y-labels carry the colours of their curves
-        for ax in (self.ax_q1, self.ax_zoom, self.ax_S, self.ax_q2, self.ax_drum, self.ax_q3):
-            # few tick labels: the small panels stay readable
-            ax.yaxis.set_major_locator(MaxNLocator(nbins=5))
-            if ax is not self.ax_q3:  # one grid per panel
-                ax.grid(True, lw=0.4, alpha=0.5)
+        # the figure is the figures layer's (crane.figures.motion), as the report's Figs. 5 and 6
+        self.drawing = draw_motion(fig, self.case, self.reference, reference_label=(
+            "Table 1, paper's model" if self.is_table1 else "the crane's values, paper's model"))
 
     def title(self):
-        return ""
+        return motion_title(self.case, self.variant.value)
 
     def update(self):
         """Re-solve and move the artists (called on every slider change)."""
         self.result = r = self.solve()
-        s = r.summary
-        d = screen(r)
-        t_end = float(r.t[-1])
-        q1st = s.q1_static_m * MM
-        zoom = r.t <= ZOOM_S
-        self.q1_line.set_data(d["t"], d["q1"])
-        self.static_line.set_ydata([q1st, q1st])
-        self.peak_marker.set_data([s.t_q1_max_s], [s.q1_max_m * MM])
-        self.zoom_line.set_data(d["t"][zoom], d["q1"][zoom])
-        self.zoom_static.set_ydata([q1st, q1st])
-        self.zoom_peak.set_data([s.t_q1_max_s], [s.q1_max_m * MM])
-        self.S_line.set_data(d["t"], d["S"])
-        weight = r.params.m2 * r.params.g * KN
-        self.weight_line.set_ydata([weight, weight])
-        self.weight_text.xy = (1.0, weight)
-        self.q2_line.set_data(d["t"], d["q2"])
-        self.q3dot_line.set_data(d["t"], d["q3_dot"])
-        self.q3_line.set_data(d["t"], d["q3"])
-
-        for ax in (self.ax_q1, self.ax_S, self.ax_q2, self.ax_drum, self.ax_q3):
-            ax.set_xlim(0, t_end)
-        # scaled to the current curve; the grey Table-1 curve may leave the frame
-        fit_y(self.ax_q1, d["q1"], q1st, s.q1_max_m * MM)
-        fit_y(self.ax_zoom, d["q1"][zoom], q1st)
-        fit_y(self.ax_S, d["S"], weight)
-        fit_y(self.ax_q2, d["q2"])
-        fit_y(self.ax_drum, d["q3_dot"], floor=0.0)
-        fit_y(self.ax_q3, d["q3"], floor=0.0)
-        self.update_case(r, d)
-        if self.fig.get_suptitle() != self.title():  # a new title only when the variant changes
-            self.fig.suptitle(self.title())
-        self.readout.value = readout_table(self.readout_rows(r))
-
-    def update_case(self, result, data):  # pragma: no cover - overridden
-        pass
+        show_motion(self.drawing, r, title=self.title())
+        self.show_readout(self.readout_rows(r))
 
     def readout_rows(self, result):  # pragma: no cover - overridden
         return []
@@ -249,9 +175,10 @@ class LiftingExplorer(MotionExplorer):
     """Acceleration while lifting, eqs. (23)-(24): notebook 06.
 
     Sliders ``T`` [s], ``rope_length`` [m], ``load`` [kg], ``speed`` [m/s]
-    and the toggle ``variant``. Artists for checks: ``q1_line``,
-    ``static_line``, ``peak_marker``, ``S_line``, ``q2_line``, ``q3dot_line``,
-    ``q3_line``; ``result`` is the current :class:`~crane.numerics.results.Result`.
+    and the toggle ``variant``. The figure is ``drawing``, the handles of
+    :func:`crane.figures.motion.draw_motion` (``drawing.q1_line``, ``drawing.S_line``, ...),
+    moved by :func:`~crane.figures.motion.show_motion`; ``result`` is the current
+    :class:`~crane.numerics.results.Result`.
 
     The floor. The paper's start has the load hanging on the rope. With
     Table 1's lifting height H = 2 m a rope of nearly 2 m puts the load on
@@ -267,28 +194,6 @@ class LiftingExplorer(MotionExplorer):
 
     case = "lifting"
     slider_names = ("T", "rope_length", "load", "speed")
-
-    def _build(self, fig):
-        super()._build(fig)
-        self.T_line = self.ax_q1.axvline(np.nan, color="C2", ls=":", lw=1.2, label="end of start $t = T$")
-        self.speed_line = self.ax_drum.axhline(np.nan, color="C4", ls=":", lw=1, label="nominal $v$")
-        self.ax_q1.legend(loc="upper right", fontsize="small", ncols=2)
-        self.speed_text = self.ax_drum.annotate("nominal $v$", (0.0, np.nan), xycoords=("axes fraction", "data"),
-                                                xytext=(4, 3), textcoords="offset points", ha="left",
-                                                va="bottom", color="C4", fontsize="small")
-
-
-    def update_case(self, result, data):
-        p = result.params
-        self.T_line.set_xdata([p.T, p.T])
-        self.speed_line.set_ydata([p.v_diz, p.v_diz])
-        self.speed_text.xy = (0.0, p.v_diz)
-        fit_y(self.ax_drum, data["q3_dot"], p.v_diz, floor=0.0)
-
-    def title(self):
-        which = ("the paper's model" if self.variant.value == "paper"
-                 else "rope-loaded extension (not the paper's model)")
-        return f"Acceleration while lifting, eqs. (23)-(24): {which}"
 
     def drum_speed_after_start(self, result):
         """Drum speed q̇3 at t = T [m/s] (the drive has then stopped accelerating)."""
@@ -325,9 +230,9 @@ class BrakingExplorer(MotionExplorer):
     """Braking while lowering, eqs. (27)-(28): notebook 07.
 
     Sliders ``t_k`` [s], ``rope_length`` [m], ``load`` [kg], ``speed`` [m/s],
-    the lifting height ``H`` [m] and the toggle ``variant``. Besides the
-    artists of :class:`LiftingExplorer`: ``stop_lines`` (the drum stop on
-    every time axis), ``held_span`` (the "held" phase), ``tk_line``
+    the lifting height ``H`` [m] and the toggle ``variant``. Its ``drawing``
+    (:func:`crane.figures.motion.draw_motion`) also has ``stop_lines`` (the drum stop on
+    every time axis), ``held_spans`` (the "held" phase), ``tk_line``
     (t = t_k). The readout gives the drum stop, its estimate from momentum,
     the lowest load height, and the lifting peak of the same load, speed and
     rope beside it (T of the reference set).
@@ -360,6 +265,7 @@ class BrakingExplorer(MotionExplorer):
     """
 
     case = "braking"
+    KEY_ROWS = {2: "ψ =", 0: "q<sub>1,max</sub> ="}
     slider_names = ("t_k", "rope_length", "load", "speed", "H")
 
     def __init__(self, params=None, **kwargs):
@@ -401,52 +307,6 @@ class BrakingExplorer(MotionExplorer):
                 changes.append(f"shorten the rope to {shown}")
         return (text + f" <span style='color:#c00'>below the ground by {-c['lowest_m']:.3f} m: "
                 + ", or ".join(changes) + (" (any one of these)" if len(changes) > 1 else "") + "</span>")
-
-    def _build(self, fig):
-        super()._build(fig)
-        style = dict(color="C3", ls="--", lw=1.2)
-        self.stop_lines = [ax.axvline(np.nan, **style) for ax in (self.ax_q1, self.ax_S, self.ax_q2, self.ax_drum)]
-        self.stop_lines[0].set_label("drum stops")
-        self.tk_line = self.ax_q1.axvline(np.nan, color="C2", ls=":", lw=1.2, label="$t = t_k$")
-        self.held_span = self.ax_q1.axvspan(0.0, 1.0, color="C3", alpha=0.07, lw=0)
-        self.held_span_drum = self.ax_drum.axvspan(0.0, 1.0, color="C3", alpha=0.07, lw=0)
-        where = self.ax_q1.get_xaxis_transform()
-        self.phase_texts = (
-            self.ax_q1.text(0.0, 0.04, "braking (brake slips)", transform=where, ha="center", color="0.25"),
-            self.ax_q1.text(0.0, 0.04, "held", transform=where, ha="center", color="C3"),
-        )
-        self.ax_q1.legend(loc="upper right", fontsize="small", ncols=2)
-        # where the load ends (the slider H moves the floor), above the deflection panel
-        self.floor_note = self.ax_q1.set_title("", loc="right", fontsize="medium")
-
-    def update_case(self, result, data):
-        stop = result.summary.drum_stop_s
-        t_end = float(result.t[-1])
-        visible = stop is not None
-        x = stop if visible else np.nan
-        for line in self.stop_lines:
-            line.set_xdata([x, x])
-        t_k = result.params.t_k
-        self.tk_line.set_xdata([t_k, t_k])
-        for span in (self.held_span, self.held_span_drum):
-            span.set_visible(visible)
-            if visible:
-                span.set_x(stop)
-                span.set_width(t_end - stop)
-        braking_text, held_text = self.phase_texts
-        braking_text.set_x(0.5 * (stop if visible else t_end))
-        held_text.set_visible(visible)
-        if visible:
-            held_text.set_x(0.5 * (stop + t_end))
-        lowest = ground_clearance(result)["lowest_m"]
-        self.floor_note.set_text(f"the load ends {-lowest:.2f} m below the floor" if lowest < 0
-                                 else f"the load ends {lowest:.2f} m above the floor")
-        self.floor_note.set_color("#c00" if lowest < 0 else "0.2")
-
-    def title(self):
-        which = ("the paper's model" if self.variant.value == "paper"
-                 else "rope-loaded extension (not the paper's model)")
-        return f"Braking while lowering, eqs. (27)-(28): {which}"
 
     def comparison(self, result):
         """Lifting (T of the reference set) with the same load, speed and rope beside this braking run."""
@@ -537,12 +397,14 @@ class RK4Explorer(LiveFigure):
         :func:`stiffest_mode` of the model.
     steps, errors : ndarray
         The precomputed convergence curve: h [s], max |Δq1| [m].
-    rk4_line, exact_line, current_point : Line2D
+    drawing : crane.figures.rk4.RK4Figure
+        The figure's handles (``rk4_line``, ``exact_line``, ``current_point``, ...).
     error_m, amplification, stable : float, float, bool
         Of the current step.
     """
 
     case = "lifting"
+    KEY_ROWS = {3: "error:", 4: "status:"}
 
     def __init__(self, params=None, *, case="lifting", variant="paper", h_ms=1.0, window=RK4_WINDOW_S,
                  figsize=(8.8, 3.9)):
@@ -563,65 +425,19 @@ class RK4Explorer(LiveFigure):
         return self.sliders["dt"].value * 1e-3
 
     def _build(self, fig):
-        self.ax_t, self.ax_err = fig.subplots(1, 2, width_ratios=(1.35, 1.0), gridspec_kw=dict(
-            left=0.065, right=0.985, bottom=0.12, top=0.9, wspace=0.2))
-        fine = screen(self.exact_fine)
-        (self.exact_line,) = self.ax_t.plot(fine["t"], fine["q1"], color="0.2", lw=1.6, label="exact")
-        (self.rk4_line,) = self.ax_t.plot([], [], "o-", color="C1", ms=3.5, lw=1, label="RK4, step $h$")
-        lo, hi = float(np.min(fine["q1"])), float(np.max(fine["q1"]))
-        span = hi - lo
-        self.ylim = (lo - 0.45 * span, hi + 0.45 * span)
-        self.ax_t.set(xlabel=label("t"), ylabel=label("q1"), xlim=(0, self.window), ylim=self.ylim)
-        self.ax_t.legend(loc="upper right", fontsize="small")
-        self.status_text = self.ax_t.text(0.5, 0.5, "", transform=self.ax_t.transAxes, ha="center",
-                                          va="center", fontsize=20, color="C3", weight="bold",
-                                          bbox=dict(facecolor="white", edgecolor="C3", alpha=0.85))
-        self.ax_t.grid(True, lw=0.4, alpha=0.5)
-
-        ax = self.ax_err
-        err_mm = self.errors * MM
-        ax.loglog(self.steps * 1e3, err_mm, ".-", color="C0", lw=1, label=r"max $|\Delta q_1|$ over the window")
-        h_ref = np.array([0.1, 10.0])
-        e_ref = float(np.interp(1.0, self.steps * 1e3, err_mm)) * h_ref**4 / 1.0**4
-        ax.loglog(h_ref, e_ref / 3, color="0.5", ls="--", lw=1)
-        ax.text(2.0, float(np.interp(1.0, self.steps * 1e3, err_mm)) * 16 / 3 / 4, "slope 4",
-                color="0.4", ha="left", va="top", rotation=0)
-        h_lim = self.stiffest["h_limit"] * 1e3
-        h_axis = self.stiffest["h_real_axis"] * 1e3
-        ax.axvspan(h_lim, 20.0, color="C3", alpha=0.12, lw=0)
-        ax.axvline(h_lim, color="C3", lw=1.2, label=f"stability limit $|R(h\\lambda)|=1$: {h_lim:.2f} ms")
-        ax.axvline(h_axis, color="C3", ls=":", lw=1.2,
-                   label=rf"$h\,\omega_{{max}} = 2.785$: {h_axis:.2f} ms")
-        (self.current_point,) = ax.loglog([], [], "o", color="C1", ms=9, mec="k", label="current $h$")
-        finite = err_mm[np.isfinite(err_mm)]
-        ax.set(xlabel="RK4 step $h$ [ms]", ylabel=r"Error max $|\Delta q_1|$ [mm]",
-               xlim=(0.1, 20.0), ylim=(finite.min() / 10, max(finite.max(), 1.0) * 10))
-        ax.legend(loc="upper left", fontsize="x-small")
-        ax.grid(True, which="both", lw=0.3, alpha=0.5)
-        fig.suptitle(f"RK4 against the exact solution, {self.case}, first {self.window:g} s "
-                     f"(stiffest mode {self.stiffest['frequency_hz']:.1f} Hz, "
-                     f"$\\omega_{{max}}$ = {self.stiffest['omega_max']:.1f} rad/s)")
+        self.drawing = draw_rk4(fig, self.exact_fine, self.steps, self.errors, self.stiffest, self.case,
+                                self.window)
 
     def update(self):
-        """Re-run RK4 with the slider's step; clip what leaves the frame."""
+        """Re-run RK4 with the slider's step; the figure clips what leaves the frame."""
         h = self.h
         rk4, _, error = rk4_versus_exact(self.base, h, self.case, self.variant, self.window)
         self.result = rk4
         self.error_m = error
         self.amplification = max_amplification(self.model, h)
         self.stable = self.amplification <= 1.0 + 1e-12
-        lo, hi = self.ylim
-        span = hi - lo
-        with np.errstate(invalid="ignore"):
-            y = np.clip(rk4.x[0] * MM, lo - 5 * span, hi + 5 * span)  # keep the path drawable
-        self.rk4_line.set_data(rk4.t, y)
-        # markers at every step while they can be told apart, a plain line after
-        self.rk4_line.set_marker("o" if len(rk4.t) <= 80 else "None")
-        top = self.ax_err.get_ylim()[1]
-        shown = min(error * MM, top) if math.isfinite(error) else top
-        self.current_point.set_data([h * 1e3], [shown])
-        self.status_text.set_text("" if self.stable else "unstable")
-        self.readout.value = readout_table(self.readout_rows())
+        show_rk4(self.drawing, rk4, h, error, self.stable)
+        self.show_readout(self.readout_rows())
 
     def readout_rows(self):
         h = self.h

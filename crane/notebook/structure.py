@@ -17,11 +17,13 @@ from crane.analysis.structure import (DAMPING_RULES, E_STEEL, FACTORS, MODE_NAME
                                       frequencies_vs_rope_length, girder_frequency, inferred_second_moment,
                                       mode_frequencies, rope_modulus_table1, structure_parameters)
 from crane.figures.plotting import freeze_layout, live_figure
+from crane.figures.structure import draw_mass_reduction, draw_stiffness, show_mass_reduction, show_stiffness
 from crane.numerics.solvers import solve
 from crane.params.parameters import CraneParameters
+from crane.params.sliders import SLIDER_REGISTRY
 from crane.params.units import MM
 from crane.physics import formulas
-from crane.notebook.widgets import SLIDERS, LiveFigure, SliderSpec, make_slider, readout_table
+from crane.notebook.widgets import SLIDERS, LiveFigure, make_slider
 
 
 class MassReductionExplorer(LiveFigure):
@@ -49,6 +51,7 @@ class MassReductionExplorer(LiveFigure):
     """
 
     case = "lifting"
+    KEY_ROWS = {0: "m<sub>1</sub>:", 1: "f<sub>1</sub>:", 4: "ψ:"}
     T_END = 0.5     # [s] the girder's overshoot is over by then for any slider value
     DT = 5e-4       # [s]
 
@@ -60,41 +63,16 @@ class MassReductionExplorer(LiveFigure):
         self.delta = float(formulas.log_decrement(p.b1, p.m1, p.c1))   # eq. (4)'s δ of Table 1
         m_nk = round(p.m1 / 0.493, 2) if m_nk is None else m_nk
         sliders = {
-            "m_nk": make_slider("m_nk", m_nk, spec=SliderSpec("girder + cabin m_nk", "kg", 10.0, 2000.0, 0.01,
-                                                              fmt=".1f")),
-            "m_kol": make_slider("m_kol", m_kol, spec=SliderSpec("trolley m_kol", "kg", 0.0, 1000.0, 1.0,
-                                                                 fmt=".0f")),
+            "m_nk": make_slider("m_nk", m_nk, spec=SLIDER_REGISTRY["m_nk"]),
+            "m_kol": make_slider("m_kol", m_kol, spec=SLIDER_REGISTRY["m_kol"]),
             "factor": W.Dropdown(options=list(FACTORS.items()), value=0.493, description="factor in eq. (1)",
                                  style={"description_width": "14em"}, layout=W.Layout(width="32em")),
             "damping": W.ToggleButtons(options=list(DAMPING_RULES.items()), value="b1",
                                        description="when m1 changes", style={"description_width": "14em",
                                                                              "button_width": "14em"}),
         }
-        fig, (self.ax_f, self.ax_q) = live_figure(1, 2, figsize=(8.8, 3.8), layout="constrained",
-                                                  gridspec_kw={"width_ratios": (1.0, 1.35)})
-        m1_axis = np.geomspace(3.0, 3000.0, 200)
-        self.ax_f.loglog(m1_axis, girder_frequency(p.c1, m1_axis), color="0.45", lw=1.5,
-                         label=r"$f_1 = \sqrt{c_1/m_1}\,/\,2\pi$, $c_1$ of Table 1")
-        self.ax_f.plot([p.m1], [girder_frequency(p.c1, p.m1)], "o", mfc="white", mec="0.3", ms=8,
-                       label=f"Table 1: $m_1$ = {p.m1:g} kg")
-        (self.marker,) = self.ax_f.plot([], [], "o", color="#c0392b", ms=8, label="current $m_1$")
-        self.ax_f.set_xlabel("Reduced mass $m_1$ [kg]")
-        self.ax_f.set_ylabel("Girder frequency $f_1$ [Hz]")
-        self.ax_f.grid(alpha=0.3, which="both")
-        self.ax_f.legend(fontsize=8.5, loc="lower left")
-
-        reference = self._solve(p)
-        t = reference.t
-        self.ax_q.plot(t, reference.x[0] * MM, color="0.6", lw=1.5, label=f"Table 1 ($m_1$ = {p.m1:g} kg)")
-        quasi = formulas.drive_force(t, p.Q, p.F_din, p.T) / p.c1
-        self.ax_q.plot(t, quasi * MM, color="0.3", lw=1.0, ls=":", label=r"quasi-static $F_p(t)/c_1$")
-        self.ax_q.axhline(p.q1_static * MM, color="0.5", ls="--", lw=1.0, label="static $q_{1st}$")
-        (self.line,) = self.ax_q.plot([], [], color="#2c5d9e", lw=2.0, label="current $m_1$")
-        self.ax_q.set_xlim(0.0, self.T_END)
-        self.ax_q.set_xlabel("Time $t$ [s]")
-        self.ax_q.set_ylabel("Girder deflection $q_1$ [mm]")
-        self.ax_q.grid(alpha=0.3)
-        self.ax_q.legend(fontsize=8.5, loc="lower right")
+        fig = live_figure(figsize=(8.8, 3.8), layout="constrained")
+        self.drawing = draw_mass_reduction(fig, self._solve(p), self.T_END)
         super().__init__(sliders, fig)
         self.update()
         freeze_layout(fig)
@@ -116,16 +94,10 @@ class MassReductionExplorer(LiveFigure):
         summary = self.result.summary
         f1 = float(girder_frequency(p.c1, p.m1))
         zeta = float(formulas.damping_ratio(p.b1, p.m1, p.c1))
-        self.marker.set_data([p.m1], [f1])
-        self.line.set_data(self.result.t, self.result.x[0] * MM)
-        lines = [np.asarray(line.get_ydata()) for line in self.ax_q.get_lines() if len(line.get_ydata())]
-        lo, hi = min(y.min() for y in lines), max(y.max() for y in lines)
-        self.ax_q.set_ylim(lo - 0.05 * (hi - lo), hi + 0.08 * (hi - lo))
-        self.ax_q.set_title(f"Start of lifting, paper's model (eq. 23)\n$m_1$ = {p.m1:.1f} kg, "
-                            f"$f_1$ = {f1:.2f} Hz, $\\psi$ = {summary.psi_girder:.3f}", fontsize=10)
+        show_mass_reduction(self.drawing, self.result)
         self.values = dict(m1=p.m1, f1=f1, zeta=zeta, b1=p.b1, psi=summary.psi_girder,
                            q1_max=summary.q1_max_m, t_max=summary.t_q1_max_s)
-        self.readout.value = readout_table([
+        self.show_readout([
             ("reduced mass m<sub>1</sub> = factor·m<sub>nk</sub> + m<sub>kol</sub>, eq. (1)", f"{p.m1:.1f} kg"),
             ("girder frequency f<sub>1</sub> = √(c<sub>1</sub>/m<sub>1</sub>)/2π", f"{f1:.2f} Hz"),
             ("damping b<sub>1</sub> / ratio ζ = b<sub>1</sub>/(2√(c<sub>1</sub>m<sub>1</sub>))",
@@ -142,14 +114,6 @@ class MassReductionExplorer(LiveFigure):
         case, values, params, frame = super().describe()
         rule = "b1-kept" if self.sliders["damping"].value == "b1" else "delta-kept"
         return f"{case}-{rule}", values, params, frame
-
-
-#: Colours of the coordinates q1, q2, q3 (girder, load, mechanism) in the mode pictures.
-COORD_COLORS = ("#2c5d9e", "#d08a2e", "#4e9a4e")
-MODE_COLORS = {"rigid": "0.45", "rope": "#d08a2e", "girder": "#2c5d9e"}
-MODE_TITLES = {"rigid": "drum rigid-body mode", "rope": "rope mode (load vs. $m_3$)", "girder": "girder mode"}
-#: The same, broken where a mode panel's title would run into its neighbour's.
-MODE_PANEL_TITLES = {"rigid": "drum\nrigid-body mode", "rope": "rope mode\n(load vs. $m_3$)", "girder": "girder\nmode"}
 
 
 class StiffnessExplorer(LiveFigure):
@@ -178,6 +142,7 @@ class StiffnessExplorer(LiveFigure):
     """
 
     case = "lifting"
+    KEY_ROWS = {4: "f rigid / rope / girder:"}
     LENGTHS = np.linspace(0.25, 2.0, 71)   # [m], the rope-length slider's range
 
     def __init__(self, params=None, E=E_STEEL, span=SPAN_ASSUMED):
@@ -189,51 +154,19 @@ class StiffnessExplorer(LiveFigure):
         self.E_u_kappa = rope_modulus_table1(p)
         self.I_ref = inferred_second_moment(p.c1, E, span)
         sliders = {
-            "L": make_slider("L", span, spec=SliderSpec("span L", "m", 2.5, 20.0, 0.25)),
-            "I": make_slider("I", self.I_ref * 1e8, spec=SliderSpec("area moment I", "cm^4", 250.0,
-                                                                     10000.0, 0.25, to_si=1e-8, fmt=".0f")),
-            "d": make_slider("d", ROPE_DIAMETER * 1e3, spec=SliderSpec("rope diameter d", "mm", 2.0, 10.0, 0.25,
-                                                                       to_si=1e-3)),
+            "L": make_slider("L", span, spec=SLIDER_REGISTRY["L"]),
+            "I": make_slider("I", self.I_ref * 1e8, spec=SLIDER_REGISTRY["I"]),
+            "d": make_slider("d", ROPE_DIAMETER * 1e3, spec=SLIDER_REGISTRY["d"]),
             "rope_length": make_slider("rope_length", p.l, spec=SLIDERS["rope_length"]),
             "extension": W.Checkbox(value=False, description="compare: rope-loaded extension (dashed)",
                                     indent=False),
         }
         fig = live_figure(figsize=(8.8, 3.9), layout="constrained")
-        grid = fig.add_gridspec(1, 4, width_ratios=(2.1, 1.0, 1.0, 1.0))
-        self.ax_f = fig.add_subplot(grid[0, 0])
-        self.ax_modes = [fig.add_subplot(grid[0, k + 1]) for k in range(3)]
-        self.lines, self.markers, self.ext_lines = {}, {}, {}
-        for name in ("girder", "rope", "rigid"):
-            (self.lines[name],) = self.ax_f.plot([], [], color=MODE_COLORS[name], lw=2.0,
-                                                 label=MODE_TITLES[name].replace(" (load vs. $m_3$)", ""))
-            (self.markers[name],) = self.ax_f.plot([], [], "o", color=MODE_COLORS[name], ms=7)
-            (self.ext_lines[name],) = self.ax_f.plot([], [], color=MODE_COLORS[name], lw=1.3, ls="--",
-                                                     visible=False)
-        from matplotlib.lines import Line2D
-
-        self.cursor = self.ax_f.axvline(p.l, color="0.3", lw=1.0, ls=":")
-        self.ax_f.set_xlim(self.LENGTHS[0], self.LENGTHS[-1])
-        self.ax_f.set_xlabel("Rope length $l$ [m]")
-        self.ax_f.set_ylabel("Natural frequency $f$ [Hz]")
-        self.ax_f.grid(alpha=0.3)
-        handles = [self.lines[n] for n in ("girder", "rope", "rigid")]
-        handles.append(Line2D([], [], color="0.3", lw=1.3, ls="--", label="rope-loaded extension"))
-        self.ax_f.legend(handles=handles, fontsize=8.5, loc="center right")
-        self.bars = {}
-        for ax, name in zip(self.ax_modes, MODE_NAMES):
-            self.bars[name] = ax.bar([0, 1, 2], [0.0, 0.0, 0.0], color=COORD_COLORS, width=0.6)
-            ax.axhline(0.0, color="0.3", lw=0.8)
-            ax.set_xticks([0, 1, 2], ["$q_1$", "$q_2$", "$q_3$"])
-            ax.set_ylim(-1.15, 1.15)
-            ax.set_xlabel("Coordinate")
-            ax.grid(alpha=0.3, axis="y")
-        self.ax_modes[0].set_ylabel("Mode shape (largest = 1) [-]")
-        for ax in self.ax_modes[1:]:
-            ax.tick_params(labelleft=False)
+        self.drawing = draw_stiffness(fig, self.LENGTHS, p.l)
         super().__init__(sliders, fig)
         self.update()
         # lay out with the widest tick labels the sliders can produce (f up to ~200 Hz)
-        self.ax_f.set_ylim(-5.0, 150.0)
+        self.drawing.ax_f.set_ylim(-5.0, 150.0)
         freeze_layout(fig)
         self.update()
 
@@ -250,23 +183,10 @@ class StiffnessExplorer(LiveFigure):
         self.table = frequencies_vs_rope_length(p, self.LENGTHS)
         show_ext = bool(self.sliders["extension"].value)
         ext = frequencies_vs_rope_length(p, self.LENGTHS, variant="rope-loaded") if show_ext else None
-        for name in MODE_NAMES:
-            self.lines[name].set_data(self.LENGTHS, self.table[f"{name}_Hz"].to_numpy())
-            self.markers[name].set_data([l], [self.modes[name][0]])
-            self.ext_lines[name].set_visible(show_ext)
-            if show_ext:
-                self.ext_lines[name].set_data(self.LENGTHS, ext[f"{name}_Hz"].to_numpy())
-        self.cursor.set_xdata([l, l])
         s = self.sliders
-        self.ax_f.set_title(f"Lifting: $L$ = {s['L'].value:g} m, $I$ = {s['I'].value:.0f} cm$^4$, "
-                            f"$d$ = {s['d'].value:g} mm, $l$ = {l:g} m", fontsize=9.5, pad=9)
-        top = max(float(self.table.to_numpy().max()), float(ext.to_numpy().max()) if show_ext else 0.0)
-        self.ax_f.set_ylim(-0.03 * top, 1.12 * top)
-        for ax, name in zip(self.ax_modes, MODE_NAMES):
-            f, phi = self.modes[name]
-            for bar, value in zip(self.bars[name], phi):
-                bar.set_height(value)
-            ax.set_title(f"{MODE_PANEL_TITLES[name]}\n$f$ = {f:.2f} Hz", fontsize=9.5)
+        show_stiffness(self.drawing, self.table, self.modes, l,
+                       f"Lifting: $L$ = {s['L'].value:g} m, $I$ = {s['I'].value:.0f} cm$^4$, "
+                       f"$d$ = {s['d'].value:g} mm, $l$ = {l:g} m", extension=ext)
         ext_modes = mode_frequencies(p, variant="rope-loaded") if show_ext else None
         self.values = dict(c1=p.c1, c_ue=p.c_ue, q1_static=p.q1_static, f_st=p.f_st,
                            **{f"f_{n}": self.modes[n][0] for n in MODE_NAMES})
@@ -282,7 +202,7 @@ class StiffnessExplorer(LiveFigure):
         if show_ext:
             rows.append(("rope-loaded extension (not the paper): rigid / rope / girder",
                          " / ".join(f"{ext_modes[n][0]:.2f}" for n in MODE_NAMES) + " Hz"))
-        self.readout.value = readout_table(rows)
+        self.show_readout(rows)
 
     def slider_values(self):
         s = self.sliders

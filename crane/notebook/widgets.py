@@ -7,8 +7,8 @@ physics never imports this module.
 """
 import contextlib
 import math
-from dataclasses import dataclass
 import os
+import re
 from pathlib import Path
 import time
 
@@ -17,46 +17,27 @@ import numpy as np
 
 from crane.analysis.motion import GROUND_SLIDERS, ground_sliders
 from crane.figures.exports import export_figure, parameter_stem
-from crane.figures.plotting import lecture_text
+from crane.figures.plotting import lecture_mode, lecture_text
 from crane.notebook.figure_view import FigureView
 from crane.notebook.static import FigureBox
-
-
-@dataclass(frozen=True)
-class SliderSpec:
-    """A slider on screen: label, screen unit, range, step and factor to SI."""
-
-    label: str
-    unit: str
-    min: float
-    max: float
-    step: float
-    to_si: float = 1.0
-    fmt: str = ".2f"
-
-
-def _spec(slider):
-    """The SliderSpec of a :class:`crane.params.parameters.Slider` (screen unit = SI unit)."""
-    return SliderSpec(slider.label, slider.unit, slider.min, slider.max, slider.step, fmt=slider.fmt)
+from crane.params.sliders import SLIDER_REGISTRY
 
 
 #: The workbook's sliders: the five of the slider rules (:data:`crane.params.parameters.SLIDERS`,
 #: ranges valid for every combination), the braking explorer's floor H
-#: (:data:`crane.analysis.motion.GROUND_SLIDERS`) and the RK4 step.
-SLIDERS = {
-    **{name: _spec(s) for name, s in GROUND_SLIDERS.items()},
-    "dt": SliderSpec("RK4 step h", "ms", 0.1, 20.0, 0.1, to_si=1e-3, fmt=".1f"),
-}
+#: (:data:`crane.analysis.motion.GROUND_SLIDERS`) and the RK4 step, all entries of
+#: :data:`crane.params.sliders.SLIDER_REGISTRY`.
+SLIDERS = {**GROUND_SLIDERS, "dt": SLIDER_REGISTRY["dt"]}
 
 
 def slider_specs(params=None):
     """:data:`SLIDERS` for a crane: the ranges follow its values (:func:`crane.analysis.motion.ground_sliders`,
-    the one rule :meth:`crane.params.parameters.Slider.around`), so that an explorer given a preset
+    the one rule :meth:`crane.params.sliders.Slider.around`), so that an explorer given a preset
     or a crane file starts at its values, with room on both sides. Table 1 (or None): :data:`SLIDERS`.
     """
     if params is None:
         return SLIDERS
-    return {**SLIDERS, **{name: _spec(s) for name, s in ground_sliders(params).items()}}
+    return {**SLIDERS, **ground_sliders(params)}
 
 
 def make_slider(name, value, spec=None, **overrides):
@@ -79,6 +60,11 @@ def make_slider(name, value, spec=None, **overrides):
 def under_test():
     """True when the notebooks run under the test suite (``CRANE_TESTING=1``)."""
     return os.environ.get("CRANE_TESTING", "") not in ("", "0")
+
+
+#: CSS class of every export bar: the lecture page's template hides the elements that carry it
+#: (``share/jupyter/voila/templates/lecture``); an audience does not export.
+EXPORT_CLASS = "crane-export"
 
 
 class ExportBar:
@@ -115,6 +101,7 @@ class ExportBar:
         self.status = W.HTML()
         self.button.on_click(self._on_click)
         self.widget = W.HBox([self.button, self.status])
+        self.widget.add_class(EXPORT_CLASS)  # the lecture page hides it (its template's rule)
         self.last_written = []
 
     def export(self):
@@ -177,6 +164,9 @@ class LiveFigure:
         Back to the start values (:meth:`reset`); there when the explorer has sliders or controls.
     notice : ipywidgets.HTML
         Below the sliders: the answer to a value typed outside a slider's range.
+    key : ipywidgets.HTML
+        Beside the sliders: the readout's key numbers (:attr:`KEY_ROWS`, :meth:`show_readout`),
+        in sight while the hand is on a slider.
     fig : matplotlib Figure
         What the export bar saves.
     view : FigureView
@@ -186,15 +176,19 @@ class LiveFigure:
     """
 
     case = "lifting"
+    #: The readout rows also shown beside the sliders: {row index: short name}.
+    KEY_ROWS = {}
 
     def __init__(self, sliders, fig, controls=()):
         self.sliders = sliders
         self.fig = lecture_text(fig)
         self.readout = W.HTML(layout=W.Layout(min_height="3em"))
+        self.key = W.HTML(layout=W.Layout(margin="0 0 0 2em", min_width="10em", flex="1 1 auto"))
+        self.key.add_class("crane-key")
         self.export_bar = ExportBar(fig, self.describe)
         self.update_times_ms = []
         self._pending = False
-        self.view = FigureView(fig, send=False)
+        self.view = FigureView(fig, send=False, fit=lecture_mode())
         # the sliders' values come straight from the view as they move (see _on_input)
         self._inputs = [s for s in sliders.values() if isinstance(s, (W.FloatSlider, W.IntSlider, W.FloatLogSlider))]
         self.view.inputs = [s.model_id for s in self._inputs]
@@ -220,8 +214,10 @@ class LiveFigure:
             rows[0] = W.HBox([rows[0], self.reset_button])
         # the sliders right above the figure they drive; the readout below it; displayed with a
         # static picture of the figure for a viewer without a kernel (crane.notebook.static)
-        self._widget = FigureBox([W.VBox([*rows, self.notice]), self.view, self.readout,
-                               self.export_bar.widget])
+        # one row: the key numbers take the room right of the sliders and wrap inside it, never
+        # below them (the sliders and the figure they drive fit one screen)
+        controls_box = W.HBox([W.VBox([*rows, self.notice]), self.key], layout=W.Layout(align_items="flex-start"))
+        self._widget = FigureBox([controls_box, self.view, self.readout, self.export_bar.widget])
 
     @property
     def widget(self):
@@ -231,6 +227,13 @@ class LiveFigure:
         return self._widget
 
     # -- for subclasses -------------------------------------------------------
+    def show_readout(self, rows):
+        """Show ``rows`` of (quantity, value HTML) as the readout below the figure, and those of
+        :attr:`KEY_ROWS` beside the sliders."""
+        rows = list(rows)
+        self.readout.value = readout_table(rows)
+        self.key.value = key_numbers(rows, self.KEY_ROWS)
+
     def update(self):  # pragma: no cover - abstract
         raise NotImplementedError
 
@@ -437,6 +440,21 @@ def _in_ipython():
 
 
 def readout_table(rows):
-    """HTML of a small readout: rows of (quantity, value text)."""
-    cells = "".join(f"<tr><td style='padding-right:1.5em'>{q}</td><td><b>{v}</b></td></tr>" for q, v in rows)
-    return f"<table style='font-size:115%'>{cells}</table>"
+    """HTML of a small readout: rows of (quantity, value text). Its columns have fixed widths
+    (``table-layout: fixed``), so that no label re-wraps and nothing moves while the values change."""
+    cells = "".join(f"<tr><td style='padding-right:1.5em; vertical-align:top'>{q}</td><td><b>{v}</b></td></tr>"
+                    for q, v in rows)
+    return ("<table style='font-size:115%; table-layout:fixed; width:100%; max-width:62em'>"
+            "<colgroup><col style='width:45%'><col style='width:55%'></colgroup>"
+            f"{cells}</table>")
+
+
+def key_numbers(rows, key_rows):
+    """HTML of the key numbers beside the sliders: for each ``{index: name}`` of ``key_rows`` the
+    row's value, without its small print (``<small>``), under its short name."""
+    lines = []
+    for index, name in key_rows.items():
+        if index < len(rows):
+            value = re.sub(r"<small>.*?</small>", "", str(rows[index][1]), flags=re.S).strip()
+            lines.append(f"<div>{name} <b>{value}</b></div>")
+    return f"<div style='font-size:115%; line-height:1.5'>{''.join(lines)}</div>" if lines else ""

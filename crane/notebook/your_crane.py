@@ -4,8 +4,9 @@
 load, trolley, section, girders, rope, falls, hoist speed, creep speed, drive class). On every
 change it reads the fields as a crane file (:func:`crane.params.crane_file.parse_crane`), derives
 the model's parameters (:func:`crane.analysis.crane_design.derive`), assesses the standards' case
-(:func:`crane.analysis.assessment.assess`) and redraws the figure
-(:class:`crane.figures.your_crane.AssessmentAxes`) and the readout: the derived parameters with
+(:func:`crane.analysis.assessment.assess`) and moves the figure (drawn once by
+:func:`crane.figures.your_crane.draw_assessment`, moved by :func:`~crane.figures.your_crane.show_assessment`)
+and the readout: the derived parameters with
 their formulas, the class, the codes' φ2 and the model's factors. A crane the file reader refuses
 is shown as its one line, the last good crane stays on the figure. The export bar writes the
 figure (PNG, PDF, SVG, the curves as CSV); the summary button writes a one-page PDF.
@@ -19,7 +20,7 @@ import ipywidgets as W
 from crane.analysis.assessment import assess, factors_over_speed, liftoff_window
 from crane.analysis.crane_design import derive, table1_design
 from crane.figures.plotting import live_figure
-from crane.figures.your_crane import AssessmentAxes, summary_page, write_summary_pdf
+from crane.figures.your_crane import draw_assessment, show_assessment, summary_page, write_summary_pdf
 from crane.numerics.solvers import solve
 from crane.params.crane_file import TABLE1_PRESET, DRIVE_CLASSES, parse_crane, preset_data, preset_names
 from crane.params.errors import CraneInputError
@@ -72,6 +73,9 @@ class CraneExplorer(LiveFigure):
         :func:`crane.analysis.assessment.factors_over_speed` of it.
     error : str
         The one line of a refused crane ("" when the fields are good).
+    drawing : crane.figures.your_crane.AssessmentFigure
+        The figure's handles (:func:`crane.figures.your_crane.draw_assessment`): ``girder_line``,
+        ``rope_line``, ``model_points``, ``en_line``, ...
     """
 
     case = "your_crane"
@@ -102,7 +106,7 @@ class CraneExplorer(LiveFigure):
         self.error = ""
         self._loading = False
         fig = live_figure(figsize=figsize)
-        self.axes = AssessmentAxes(fig)
+        self.drawing = draw_assessment(fig)
         self.summary_button = W.Button(description="One-page summary (PDF)", icon="file-pdf-o",
                                        layout=W.Layout(width="18em"))
         self.summary_status = W.HTML()
@@ -192,7 +196,7 @@ class CraneExplorer(LiveFigure):
             self.run = solve(q, "liftoff", liftoff={"drive": "speed"},
                              t_end=liftoff_window(q, m["speed_m_s"]))
         self.curves = factors_over_speed(design)
-        self.axes.update(design, self.assessment, self.run, self.curves)
+        show_assessment(self.drawing, design, self.assessment, self.run, self.curves)
         self.readout.value = self._tables()
 
     def _tables(self):

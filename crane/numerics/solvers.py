@@ -16,9 +16,9 @@ import math
 import numpy as np
 
 from crane.numerics.rk4_stability import ZERO_RTOL, eigenvalues_of, step_limit
-from crane.params.errors import CraneInputError, check_in_range, check_positive
+from crane.params.errors import CraneInputError, check_choice, check_in_range, check_positive
 from crane.physics.liftoff import LiftoffModel
-from crane.physics.model import CraneModel, check_choice, drum_stop_estimate
+from crane.physics.model import CraneModel, drum_stop_estimate
 from crane.numerics.results import Result
 from crane.numerics import exact, rk4, scipy_ivp
 

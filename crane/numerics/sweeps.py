@@ -41,10 +41,10 @@ import numpy as np
 from crane.numerics.solvers import DEFAULT_T_END
 from crane.numerics.sweep_batch import batch_peaks
 from crane.numerics.sweep_closed_form import paper_braking, paper_lifting
-from crane.params.errors import CraneInputError
+from crane.params.errors import CraneInputError, check_choice
 from crane.params.parameters import SLIDERS, vary
 from crane.physics.liftoff import DRIVES
-from crane.physics.model import VARIANTS, check_choice
+from crane.physics.model import VARIANTS
 
 CASES = ("lifting", "braking", "liftoff")   # the model's two and the lift-off
 FAST_PATHS = ("auto", "closed-form", "batch")

@@ -92,3 +92,52 @@ def check_in_range(name, value, unit, low, high):
     if not low <= number <= high:  # NaN fails too
         raise CraneInputError(f"{name} must be a finite number {bounds}, got {number!r} {unit}")
     return number
+
+
+def check_choice(name, value, allowed):
+    """Return ``value`` if it is one of ``allowed``, else raise a CraneInputError listing them.
+
+    Parameters
+    ----------
+    name : str
+        Name shown to the user, e.g. ``"case"`` or ``"method"``.
+    value : object
+        The choice made, e.g. ``"lifting"``.
+    allowed : sequence of str
+        The valid choices, in the order the message lists them.
+    """
+    if value not in allowed:
+        raise CraneInputError(f"unknown {name} {value!r}; valid: {', '.join(allowed)}")
+    return value
+
+
+def check_array_in_range(name, value, unit, low, high):
+    """``numpy.asarray(value, float)`` if every entry is finite and ``low <= entry <= high``, else raise.
+
+    The array form of :func:`check_in_range`, for formulas that broadcast (a speed or a
+    deflection given as one number or as an array).
+
+    Parameters
+    ----------
+    name : str
+        Name shown to the user, e.g. ``"hoisting speed"``.
+    value : float or array_like
+        Value(s) to check [unit].
+    unit : str
+        Unit of ``value``, ``low`` and ``high``, e.g. ``"m/s"``.
+    low, high : float
+        Smallest and largest value allowed [unit]; ``high`` may be ``math.inf``
+        (the message then reads ``>= low``).
+    """
+    import numpy as np
+
+    bound = f">= {low:g}" if high == float("inf") else f"between {low:g} and {high:g}"
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise CraneInputError(f"{name} must be a finite number {bound} {unit}, got {value!r}") from None
+    bad = ~np.isfinite(array) | (array < low) | (array > high)
+    if bad.any():
+        first = float(array[bad].flat[0])
+        raise CraneInputError(f"{name} must be a finite number {bound} {unit}, got {first!r} {unit}")
+    return array

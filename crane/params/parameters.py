@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from crane.params.errors import CraneInputError, DataFileError, check_array, check_positive
+from crane.params.sliders import SLIDER_REGISTRY, VARIED_SLIDERS, Slider, nice_step  # noqa: F401 (importers use Slider, nice_step)
 from crane.params.table1 import SI_UNITS, TABLE1_CSV, load_table1
 
 #: What each field is, its SI unit (that of its Table 1 symbol) and whether zero is allowed.
@@ -133,92 +134,11 @@ def check_beam_field(name, value):
     return float(array) if array.ndim == 0 else array
 
 
-@dataclass(frozen=True)
-class Slider:
-    """One slider of :meth:`CraneParameters.varied`: the field it sets, its SI unit and range.
-
-    The range [min, max] is one in which every combination of the five sliders gives a valid
-    parameter set (the notebooks' sliders and the sweeps' default grids use it).
-    """
-
-    field: str
-    label: str
-    unit: str
-    min: float
-    max: float
-    step: float
-    fmt: str = ".2f"
-
-    def around(self, value, reference, low=-math.inf, high=math.inf):
-        """This slider for a crane whose value is ``value``; the slider was made for ``reference``.
-
-        The one rule by which the workbook's sliders follow a crane (:func:`crane_sliders`): the
-        range is scaled by ``value/reference`` (Table 1's load slider 25-1000 kg around 250 kg
-        becomes 2-80 t around a 20 t load), the step likewise and rounded to 1, 2, 2.5 or 5
-        × 10^k (:func:`nice_step`), the ends moved inward onto the grid value ± k·step, so that
-        the slider starts exactly at ``value`` (a browser puts a slider on min + k·step), and
-        kept within [low, high] (:data:`RANGES`). With ``value == reference`` the slider
-        returns unchanged.
-
-        Examples
-        --------
-        >>> s = SLIDERS["load"].around(20000.0, 250.0, *RANGES["m2"])
-        >>> s.min, s.max, s.step
-        (2000.0, 80000.0, 2000.0)
-        >>> SLIDERS["load"].around(250.0, 250.0) == SLIDERS["load"]
-        True
-        """
-        value, reference = float(value), float(reference)
-        if value == reference and low <= self.min and self.max <= high:
-            return self
-        scale = value / reference
-        step = nice_step(self.step * scale)
-        lowest, highest = max(self.min * scale, low), min(self.max * scale, high)
-        below = math.floor((value - lowest) / step + 1e-9) if value > lowest else 0
-        above = math.floor((highest - value) / step + 1e-9) if highest > value else 0
-        decimals = max(_decimals(self.fmt), _places(step), _places(value))
-        return replace(self, min=_round(value - below * step), max=_round(value + above * step), step=step,
-                       fmt=f".{decimals}f")
-
-
-def nice_step(step):
-    """``step`` rounded to the nearest (on a log scale) of 1, 2, 2.5, 5 × 10^k.
-
-    >>> nice_step(25.0), nice_step(0.07), nice_step(0.6)
-    (25.0, 0.05, 0.5)
-    """
-    k = math.floor(math.log10(step))
-    candidates = [m * 10.0 ** e for e in (k - 1, k, k + 1) for m in (1.0, 2.0, 2.5, 5.0)]
-    return _round(min(candidates, key=lambda c: abs(math.log(c / step))))
-
-
-def _round(x):
-    """``x`` to 12 significant digits (the grid's sums without their last-bit noise)."""
-    return float(f"{x:.12g}")
-
-
-def _places(x, most=4):
-    """Decimals that show ``x`` as it is (at most ``most``)."""
-    for places in range(most + 1):
-        if abs(round(x, places) - x) <= 1e-9 * max(1.0, abs(x)):
-            return places
-    return most
-
-
-def _decimals(fmt):
-    """The decimals of a format such as ``.2f``."""
-    return int(fmt.strip(".f") or 0)
-
-
-#: The workbook's sliders (SI): name -> the field it sets, label, unit and range. Made for
-#: Table 1's crane; :func:`crane_sliders` gives them for any other.
-SLIDERS = {
-    "T": Slider("T", "acceleration time T", "s", 0.1, 5.0, 0.05),
-    "t_k": Slider("t_k", "braking time t_k", "s", 0.2, 5.0, 0.05),
-    "rope_length": Slider("l", "rope length l", "m", 0.25, 2.0, 0.05),
-    "load": Slider("m2", "load m2", "kg", 25.0, 1000.0, 25.0, fmt=".0f"),
-    "speed": Slider("v_diz", "hoisting speed v", "m/s", 0.02, 0.5, 0.01),
-}
+#: The five sliders of the slider rules (:meth:`CraneParameters.varied`, :func:`vary`), taken
+#: from the workbook's one slider registry, :data:`crane.params.sliders.SLIDER_REGISTRY`: name
+#: -> the field it sets, label, unit and range (SI). Made for Table 1's crane; :func:`crane_sliders`
+#: gives them for any other.
+SLIDERS = {name: SLIDER_REGISTRY[name] for name in VARIED_SLIDERS}
 
 
 def crane_sliders(params):

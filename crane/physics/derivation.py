@@ -14,7 +14,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from crane.physics.model import CASES, KINEMATICS, VARIANTS, check_choice
+from crane.params.errors import check_choice
+from crane.physics.model import CASES, KINEMATICS, VARIANTS
 
 t = sp.Symbol("t")
 m1, m2, m3, c1, c_ue, b1, b2, g, f_st = sp.symbols("m1 m2 m3 c1 c_ue b1 b2 g f_st", positive=True)

@@ -58,8 +58,8 @@ import math
 
 import numpy as np
 
-from crane.params.errors import CraneInputError
-from crane.physics.model import (DRUM, GROUND, CraneModel, check_choice, gravity_force, phase,
+from crane.params.errors import CraneInputError, check_choice
+from crane.physics.model import (DRUM, GROUND, CraneModel, gravity_force, phase,
                                  state_row, system_matrices)
 from crane.physics.oscillator import Oscillator
 

@@ -36,7 +36,7 @@ import math
 
 import numpy as np
 
-from crane.params.errors import CraneInputError
+from crane.params.errors import CraneInputError, check_choice
 
 CASES = ("lifting", "braking")
 VARIANTS = ("paper", "rope-loaded")
@@ -48,13 +48,6 @@ KINEMATICS = {
     ("braking", "paper"): ((1, 0, 0), (1, 1, 1), (1, 0, 1)),          # implied by (27)
     ("braking", "rope-loaded"): ((1, 0, 0), (1, 1, 1), (0, 0, 1)),
 }
-
-
-def check_choice(name, value, allowed):
-    """Raise a CraneInputError listing the allowed values if ``value`` is not one."""
-    if value not in allowed:
-        raise CraneInputError(f"unknown {name} {value!r}; valid: {', '.join(allowed)}")
-    return value
 
 
 #: Constraint rows g (g·q̈ = 0): the load held by the ground (v2 = q̇1 + q̇2 − q̇3 = 0 on the

@@ -24,18 +24,18 @@ _n = _readout_numbers()
 assert abs(_n[0] - 75.0) < 0.05 and abs(_n[1] - 25.27) < 0.005 and abs(_n[-1] - 1.473) < 5e-4, _n
 
 # a heavier trolley lowers the girder frequency by the root of the mass ratio
-_f0 = explorer.marker.get_ydata()[0]
+_f0 = explorer.drawing.marker.get_ydata()[0]
 _m1_0 = 0.493 * explorer.sliders["m_nk"].value
 explorer.set(m_kol=225.0)
 _m1 = _m1_0 + 225.0
-assert abs(explorer.marker.get_xdata()[0] - _m1) < 1e-9
-assert abs(explorer.marker.get_ydata()[0] / _f0 - _np.sqrt(_m1_0 / _m1)) < 1e-12
+assert abs(explorer.drawing.marker.get_xdata()[0] - _m1) < 1e-9
+assert abs(explorer.drawing.marker.get_ydata()[0] / _f0 - _np.sqrt(_m1_0 / _m1)) < 1e-12
 assert abs(_readout_numbers()[1] - _np.sqrt(_base.c1 / _m1) / (2 * _np.pi)) < 0.005
 
 # the plotted girder curve is the paper's model with that m1, solved independently
 _ref = _solve(_base.with_values(m1=_m1), "lifting", t_end=0.5, dt=5e-4)
-_np.testing.assert_allclose(explorer.line.get_xdata(), _ref.t)
-_np.testing.assert_allclose(explorer.line.get_ydata(), _ref.x[0] * 1e3, rtol=1e-10)
+_np.testing.assert_allclose(explorer.drawing.line.get_xdata(), _ref.t)
+_np.testing.assert_allclose(explorer.drawing.line.get_ydata(), _ref.x[0] * 1e3, rtol=1e-10)
 assert abs(_readout_numbers()[-1] - _ref.summary.psi_girder) < 5e-4
 assert _ref.summary.psi_girder > 1.55        # lighter damping ratio, larger overshoot
 
@@ -43,7 +43,7 @@ assert _ref.summary.psi_girder > 1.55        # lighter damping ratio, larger ove
 explorer.set(damping="delta")
 _b1 = formulas.girder_damping(_m1, _base.c1, formulas.log_decrement(_base.b1, _base.m1, _base.c1))
 _ref_delta = _solve(_base.with_values(m1=_m1, b1=float(_b1)), "lifting", t_end=0.5, dt=5e-4)
-_np.testing.assert_allclose(explorer.line.get_ydata(), _ref_delta.x[0] * 1e3, rtol=1e-10)
+_np.testing.assert_allclose(explorer.drawing.line.get_ydata(), _ref_delta.x[0] * 1e3, rtol=1e-10)
 assert abs(explorer.values["zeta"] - formulas.damping_ratio(_base.b1, _base.m1, _base.c1)) < 1e-4
 assert abs(explorer.values["psi"] - 1.473) < 1e-3
 

@@ -38,14 +38,14 @@ _np.testing.assert_allclose(_f, [0.0, 8.19, 25.27], atol=0.006)
 explorer.set(L=10.0)
 _c1b, _, _q1stb, _, _fb = _readout()
 assert abs(_c1b - 18.9 / 8) < 6e-4 and abs(_q1stb - _m2 * _g / (p.c1 / 8) * 1e3) < 6e-4
-_girder_line = explorer.lines["girder"].get_ydata()
+_girder_line = explorer.drawing.lines["girder"].get_ydata()
 _np.testing.assert_allclose(_girder_line, _np.sqrt(p.c1 / 8 / p.m1) / (2 * _np.pi), rtol=1e-10)
 # the plotted rope and girder lines are, length by length, the eigenproblem's two nonzero frequencies
 for _k, _l in enumerate(_L):
-    _pair = sorted([explorer.lines["rope"].get_ydata()[_k], _girder_line[_k]])
+    _pair = sorted([explorer.drawing.lines["rope"].get_ydata()[_k], _girder_line[_k]])
     _np.testing.assert_allclose(_pair, _eigen(p.c1 / 8, p.c_ue * p.l / _l)[1:], rtol=1e-9)
 assert abs(_fb[1] - 8.19) < 0.006 and abs(_fb[2] - 25.27 / _np.sqrt(8)) < 0.006
-assert abs(explorer.markers["girder"].get_ydata()[0] - 25.265064 / _np.sqrt(8)) < 1e-5
+assert abs(explorer.drawing.markers["girder"].get_ydata()[0] - 25.265064 / _np.sqrt(8)) < 1e-5
 explorer.set(L=5.0)
 
 # a longer rope: c_ue falls as 1/l and f_st rises in proportion; the girder frequency stays
@@ -61,12 +61,12 @@ assert _f1[0] == _f2[0] == 0.0                   # the drum's rigid-body mode st
 _exp = _eigen(p.c1, p.c_ue * p.l / 2.0)
 assert abs(explorer.values["f_rope"] - _exp[1]) < 1e-9 and abs(explorer.values["f_girder"] - _exp[2]) < 1e-9
 assert abs(_f1[1] / _f2[1] - _np.sqrt(2.0)) < 2e-3
-assert explorer.cursor.get_xdata()[0] == 2.0 and explorer.markers["rope"].get_xdata()[0] == 2.0
+assert explorer.drawing.cursor.get_xdata()[0] == 2.0 and explorer.drawing.markers["rope"].get_xdata()[0] == 2.0
 
 # the mode-shape bars: girder mode q1 = q3, q2 = 0; rigid mode q3 only
-_np.testing.assert_allclose([b.get_height() for b in explorer.bars["girder"]], [1.0, 0.0, 1.0], atol=1e-9)
-_np.testing.assert_allclose([b.get_height() for b in explorer.bars["rigid"]], [0.0, 0.0, 1.0], atol=1e-9)
-_rope_bars = [b.get_height() for b in explorer.bars["rope"]]
+_np.testing.assert_allclose([b.get_height() for b in explorer.drawing.bars["girder"]], [1.0, 0.0, 1.0], atol=1e-9)
+_np.testing.assert_allclose([b.get_height() for b in explorer.drawing.bars["rigid"]], [0.0, 0.0, 1.0], atol=1e-9)
+_rope_bars = [b.get_height() for b in explorer.drawing.bars["rope"]]
 assert abs(_rope_bars[0]) < 1e-9 and _rope_bars[1] == 1.0
 assert abs(_rope_bars[2] - _m2 / (_m2 + p.m3_lifting)) < 1e-9   # m2 v2 = m3 v3 with v2 = q2' - q3'
 
@@ -77,8 +77,8 @@ assert abs(explorer.values["f_girder"] - 25.265064) < 1e-5
 
 # the extension is shown only when asked for, and is not the paper's model
 explorer.set(d=4.0, extension=True)
-assert all(line.get_visible() for line in explorer.ext_lines.values())
+assert all(line.get_visible() for line in explorer.drawing.ext_lines.values())
 assert "rope-loaded extension (not the paper)" in explorer.readout.value
 explorer.set(extension=False)
-assert not any(line.get_visible() for line in explorer.ext_lines.values())
+assert not any(line.get_visible() for line in explorer.drawing.ext_lines.values())
 print("02 checks passed")

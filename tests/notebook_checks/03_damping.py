@@ -28,8 +28,8 @@ assert abs(explorer.psi_lifting - _solve(_p, "lifting").summary.psi_girder) < 1e
 explorer.set(zeta=0.03, m1=120.0)
 _b1 = 2 * 0.03 * _np.sqrt(_p.c1 * 120.0)
 _x = _girder_decay(explorer.t, 120.0, _p.c1, 0.03, _p.q1_static)
-assert _np.allclose(explorer.lines["decay"].get_ydata(), _x * 1e3, rtol=0, atol=1e-12)
-_tp, _xp = explorer.lines["peaks"].get_data()
+assert _np.allclose(explorer.drawing.lines["decay"].get_ydata(), _x * 1e3, rtol=0, atol=1e-12)
+_tp, _xp = explorer.drawing.lines["peaks"].get_data()
 _delta = 2 * _np.pi * 0.03 / _np.sqrt(1 - 0.03**2)
 assert len(_tp) >= 5
 assert _np.allclose(_np.log(_xp[:-1] / _xp[1:]), _delta, rtol=1e-4)

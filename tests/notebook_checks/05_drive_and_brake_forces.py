@@ -18,12 +18,12 @@ explorer.set(T=0.8, t_k=2.5, speed=0.25)
 _q = _p.varied(T=0.8, t_k=2.5, speed=0.25)
 assert abs(_q.F_din - 0.25 / 0.8 * (250 + 10464.2857)) < 0.01
 assert abs(_q.F_k - (250 * 9.81 + 0.25 / 2.5 * (250 + 303.5714))) < 0.01
-_t, _F = explorer.lines["F_p"].get_data()
+_t, _F = explorer.drawing.lines["F_p"].get_data()
 assert abs(_F[0] - (_q.Q + _q.F_din) / 1e3) < 1e-12 and abs(_F[-1] - _q.Q / 1e3) < 1e-12
 _lift = _solve(_q, "lifting", t_end=3.0, dt=1e-3)
-assert _np.allclose(explorer.lines["q3dot_lift"].get_ydata(), _lift.x[5], rtol=0, atol=1e-12)
+assert _np.allclose(explorer.drawing.lines["q3dot_lift"].get_ydata(), _lift.x[5], rtol=0, atol=1e-12)
 # the diamond: the momentum balance, close to the simulated speed at T
-_xT, _yT = explorer.lines["momentum_T"].get_data()
+_xT, _yT = explorer.drawing.lines["momentum_T"].get_data()
 _vT = 2 / 3 * _q.F_din * 0.8 / (_q.m2 + _q.m3_lifting)
 assert abs(_xT[0] - 0.8) < 1e-12 and abs(_yT[0] - _vT) < 1e-12
 assert abs(_np.interp(0.8, _lift.t, _lift.x[5]) / _vT - 1) < 0.03
@@ -32,14 +32,14 @@ assert abs(_lift.x[5, -1] / _vT - 1) < 1e-4
 _stop = (_q.m2 + _q.m3_braking) * 0.25 / (_q.F_k - _q.m2 * _q.g)
 assert abs(_stop - 5.835 * 2.5) < 0.01
 _brake = _solve(_q, "braking", t_end=max(8.0, 1.15 * _stop), dt=1e-3)
-assert abs(explorer.lines["stop"].get_xdata()[0] - _brake.summary.drum_stop_s) < 1e-9
+assert abs(explorer.drawing.lines["stop"].get_xdata()[0] - _brake.summary.drum_stop_s) < 1e-9
 assert abs(_brake.summary.drum_stop_s - _stop) < 0.01
-assert _np.allclose(explorer.lines["q3dot_brake"].get_ydata(), _brake.x[5], rtol=0, atol=1e-12)
+assert _np.allclose(explorer.drawing.lines["q3dot_brake"].get_ydata(), _brake.x[5], rtol=0, atol=1e-12)
 _text = _re.sub("<[^>]+>", " ", explorer.readout.value)
 assert f"{_brake.summary.drum_stop_s:.2f} s" in _text
 assert f"{1.5 * (_q.m2 + _q.m3_lifting) * 0.25 / 0.8:.0f} N" in _text
 assert f"{_q.m2 * _q.g + (_q.m2 + _q.m3_braking) * 0.25 / 2.5:.1f} N" in _text
-assert explorer.axes[0][1].get_xlim()[1] >= _brake.summary.drum_stop_s   # the stop is on screen
+assert explorer.drawing.axes[0][1].get_xlim()[1] >= _brake.summary.drum_stop_s   # the stop is on screen
 assert len(explorer.update_times_ms) == 3
 
 # export with the parameters in every file

@@ -28,7 +28,7 @@ explorer.set(t_k=1.0, rope_length=1.5, load=250.0, speed=0.14)
 _, r1 = _independent()
 stop1 = r1.summary.drum_stop_s
 assert 5.8 < stop1 < 5.9, stop1
-x1 = explorer.stop_lines[0].get_xdata()[0]
+x1 = explorer.drawing.stop_lines[0].get_xdata()[0]
 assert abs(x1 - stop1) < 1e-9, (x1, stop1)
 assert f"{stop1:.3f} s" in explorer.readout.value
 assert "braking, then held" in explorer.readout.value
@@ -39,22 +39,22 @@ assert abs(phases.index[phases == "held"][0] - stop1) < 2e-3
 explorer.set(t_k=2.0)
 _, r2 = _independent(t_k=2.0)
 stop2 = r2.summary.drum_stop_s
-x2 = explorer.stop_lines[0].get_xdata()[0]
+x2 = explorer.drawing.stop_lines[0].get_xdata()[0]
 assert abs(x2 - stop2) < 1e-9 and x2 > x1 + 5.0, (x1, x2)
 assert abs(stop2 / 2.0 - stop1 / 1.0) < 1e-3 * stop1  # the stop scales with t_k
-assert all(abs(line.get_xdata()[0] - stop2) < 1e-9 for line in explorer.stop_lines)
-assert abs(explorer.held_span.get_x() - stop2) < 1e-9
-assert explorer.ax_q1.get_xlim()[1] > stop2 + 1.0           # the run covers the stop
-assert abs(explorer.tk_line.get_xdata()[0] - 2.0) < 1e-12
+assert all(abs(line.get_xdata()[0] - stop2) < 1e-9 for line in explorer.drawing.stop_lines)
+assert abs(explorer.drawing.held_spans[0].get_x() - stop2) < 1e-9
+assert explorer.drawing.ax_q1.get_xlim()[1] > stop2 + 1.0           # the run covers the stop
+assert abs(explorer.drawing.tk_line.get_xdata()[0] - 2.0) < 1e-12
 assert f"{stop2:.3f} s" in explorer.readout.value
 # and the plotted drum speed is zero after the marker, positive before
-t = np.array(explorer.q3dot_line.get_xdata())
-v = np.array(explorer.q3dot_line.get_ydata())
+t = np.array(explorer.drawing.q3dot_line.get_xdata())
+v = np.array(explorer.drawing.q3dot_line.get_ydata())
 assert np.all(v[t > stop2 + 1e-3] == 0.0) and np.all(v[t < stop2 - 0.05] > 0)
 explorer.set(t_k=1.0)
 
 # -- the plotted girder curve and readout are the independent solution ----------------
-y = np.array(explorer.q1_line.get_ydata())
+y = np.array(explorer.drawing.q1_line.get_ydata())
 assert np.allclose(y, r1.x[0] * 1e3, rtol=1e-12, atol=0)
 s = r1.summary
 text = explorer.readout.value
@@ -70,36 +70,36 @@ assert f"{cmp['sigma_braking_model_Pa'] / 1e6:.2f} MPa" in text
 
 # -- rope length: the paper's girder curve and drum stop stay, the rope force changes ---
 # (while the brake slips; once it holds, m3 rides with the girder and the rope couples in)
-S_ref = np.array(explorer.S_line.get_ydata())
+S_ref = np.array(explorer.drawing.S_line.get_ydata())
 explorer.set(rope_length=0.5)
-t_plot = np.array(explorer.q1_line.get_xdata())
+t_plot = np.array(explorer.drawing.q1_line.get_xdata())
 slipping = t_plot < stop1
-y_short = np.array(explorer.q1_line.get_ydata())
+y_short = np.array(explorer.drawing.q1_line.get_ydata())
 assert np.max(np.abs(y_short[slipping] - y[slipping])) <= 1e-12 * np.max(y)
 assert 0 < np.max(np.abs(y_short - y)) < 1e-2   # mm: the ring-down after the stop moves a little
-assert abs(explorer.stop_lines[0].get_xdata()[0] - stop1) < 1e-6
-S_short = np.array(explorer.S_line.get_ydata())
+assert abs(explorer.drawing.stop_lines[0].get_xdata()[0] - stop1) < 1e-6
+S_short = np.array(explorer.drawing.S_line.get_ydata())
 assert S_short.shape == S_ref.shape and np.max(np.abs(S_short - S_ref)) > 1e-4  # kN
 
 # -- a heavier load: the static line moves up, the stop comes sooner -------------------
 explorer.set(rope_length=1.5, load=500.0)
 q_heavy, r_heavy = _independent(load=500.0)
-assert abs(explorer.static_line.get_ydata()[0] - q_heavy.q1_static * 1e3) < 1e-12
-assert abs(explorer.stop_lines[0].get_xdata()[0] - r_heavy.summary.drum_stop_s) < 1e-9
+assert abs(explorer.drawing.static_line.get_ydata()[0] - q_heavy.q1_static * 1e3) < 1e-12
+assert abs(explorer.drawing.stop_lines[0].get_xdata()[0] - r_heavy.summary.drum_stop_s) < 1e-9
 assert r_heavy.summary.drum_stop_s < stop1
 explorer.set(load=250.0)
 
 # -- rope-loaded extension: the girder curve responds to the rope length ----------------
 explorer.variant.value = "rope-loaded"
 explorer.set(rope_length=0.5)
-y_a = np.array(explorer.q1_line.get_ydata())
+y_a = np.array(explorer.drawing.q1_line.get_ydata())
 explorer.set(rope_length=2.0)
-y_b = np.array(explorer.q1_line.get_ydata())
+y_b = np.array(explorer.drawing.q1_line.get_ydata())
 q_b = P0.varied(rope_length=2.0)
 ref_b = solve(q_b, "braking", variant="rope-loaded", t_end=default_t_end(q_b, "braking"))
 assert np.allclose(y_b, ref_b.x[0] * 1e3, rtol=1e-12, atol=0)
 assert ref_b.summary.psi_girder < 1.01 < s.psi_girder   # the girder now carries the rope force
-early = np.array(explorer.q1_line.get_xdata()) < 1.0    # while the brake slips
+early = np.array(explorer.drawing.q1_line.get_xdata()) < 1.0    # while the brake slips
 assert np.max(np.abs(y_a[early] - y_b[early])) > 1e-4  # mm: and the rope length matters
 
 # -- export: PNG, PDF, SVG and CSV with the parameters in them ---------------------------

@@ -26,8 +26,8 @@ def _summary(q, key):
 
 # -- figure 1: the bars are the factors of single solves -------------------------------
 expected = {key: _summary(P0, key) for key in ("lifting", "braking", "liftoff_speed", "liftoff_force")}
-girder = [b.get_y() + b.get_height() for b in bars.girder_bars]
-rope = [b.get_y() + b.get_height() for b in bars.rope_bars]
+girder = [b.get_y() + b.get_height() for b in bars.drawing.girder_bars]
+rope = [b.get_y() + b.get_height() for b in bars.drawing.rope_bars]
 assert np.allclose(girder, [s.psi_girder for s in expected.values()], rtol=0, atol=1e-12), girder
 assert np.allclose(rope, [s.psi_rope for s in expected.values()], rtol=0, atol=1e-12), rope
 # the numbers quoted in the notebook's text
@@ -45,10 +45,10 @@ status_seen = set()
 for v in (0.14, 0.30, 0.50, 1.00, 0.02, 1.50, 0.41, 0.42):
     speeds.set(speed=v)
     table = st.dynamic_factors(v)
-    x, y = speeds.code_markers.get_data()
+    x, y = speeds.drawing.code_markers.get_data()
     want = [float(table.loc[(table["code"] == c) & (table["class"] == k), "factor"].item()) for c, k in PLOTTED_CODES]
     assert np.allclose(x, v, rtol=0, atol=1e-12) and np.allclose(y, want, rtol=0, atol=1e-12), (v, y, want)
-    assert list(speeds.speed_line.get_xdata()) == [v, v]
+    assert list(speeds.drawing.speed_line.get_xdata()) == [v, v]
     text = speeds.readout.value
     assert f"v = {v:.2f} m/s" in text
     for value in table["factor"]:
@@ -58,7 +58,7 @@ for v in (0.14, 0.30, 0.50, 1.00, 0.02, 1.50, 0.41, 0.42):
                                 ("liftoff_rope", "liftoff_speed", "psi_rope"),
                                 ("liftoff_girder", "liftoff_speed", "psi_girder"),
                                 ("liftoff_force_rope", "liftoff_force", "psi_rope")):
-        shown = speeds.model_markers[name].get_ydata()[0]
+        shown = speeds.drawing.model_markers[name].get_ydata()[0]
         if key == "liftoff_speed" and q.b2 * v >= q.m2 * q.g:
             assert np.isnan(shown) and "jerked off" in text
             status_seen.add("jerk")
@@ -78,7 +78,7 @@ speeds.set(speed=0.30)
 assert round(speeds.simulated["lifting"]["psi_girder"], 3) == 2.013
 assert round(speeds.simulated["liftoff_speed"]["psi_rope"], 3) == 2.090
 # the sweep curves under the markers agree with single solves
-curve = speeds.model_lines["liftoff_rope"]
+curve = speeds.drawing.model_lines["liftoff_rope"]
 for v in (0.05, 0.14, 0.3):
     k = int(np.argmin(np.abs(np.asarray(curve.get_xdata()) - v)))
     truth = solve(P0.varied(speed=v), "liftoff", liftoff={"drive": "speed"}).summary.psi_rope
@@ -105,14 +105,14 @@ for key in ("braking", "liftoff_rope", "liftoff_girder", "lifting"):
     s = sweep(P0, case, **kw, **{xn: xs, yn: ys})
     truth = getattr(s, quantity).T
     outside = ~np.isfinite(truth) | s.rope_slack.T
-    shown = maps.mesh.get_array()
+    shown = maps.drawing.mesh.get_array()
     data = np.ma.getdata(shown).reshape(truth.shape)
     mask = np.ma.getmaskarray(shown).reshape(truth.shape)
     assert np.array_equal(mask, outside), key
     assert np.allclose(data[~mask], truth[~mask], rtol=1e-12, atol=0), key
-    assert maps.cbar.ax.get_ylabel().count("[-]") == 1 and "psi" in maps.cbar.ax.get_ylabel()
+    assert maps.drawing.cbar.ax.get_ylabel().count("[-]") == 1 and "psi" in maps.drawing.cbar.ax.get_ylabel()
     ref = {"T": P0.T, "t_k": P0.t_k, "speed": P0.v_diz, "rope_length": P0.l, "load": P0.m2}
-    assert list(maps.star.get_xdata()) == [ref[xn]] and list(maps.star.get_ydata()) == [ref[yn]]
+    assert list(maps.drawing.star.get_xdata()) == [ref[xn]] and list(maps.drawing.star.get_ydata()) == [ref[yn]]
     at_ref = getattr(solve(P0, case, liftoff=kw) if case == "liftoff" else solve(P0, case), "summary")
     assert f"= {getattr(at_ref, quantity):.3f}" in maps.readout.value, key
     if case == "liftoff":

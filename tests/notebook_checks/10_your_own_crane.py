@@ -11,7 +11,7 @@ _a = _e.assessment
 assert _a["hoisting_class"]["class"] == "HC4" and _a["v_h_m_s"] == 0.02
 assert "1.214" in _e.readout.value and "HC4" in _e.readout.value
 # the figure shows the run and the curves of this crane
-assert len(_e.axes.girder_line.get_xdata()) > 100 and _e.axes.model_points.get_xdata()[0] == 0.02
+assert len(_e.drawing.girder_line.get_xdata()) > 100 and _e.drawing.model_points.get_xdata()[0] == 0.02
 # a field the reader refuses: one line in the readout, the last good crane kept
 _e.fields[("rope", "diameter_mm")].value = 500.0
 assert "rope.diameter_mm must be between 1 and 80 mm, got 500 mm" in _e.error and "refused" in _e.readout.value
