@@ -193,7 +193,7 @@ def test_summary_of_the_beam_has_the_three_mass_keys_and_its_own(table1, beam):
     (dict(modes=0), r"modes \(number of beam modes N\) must be between 1 and 64, got 0"),
     (dict(modes=1000), r"between 1 and 64, got 1000"),
     (dict(modes=2.5), r"must be a whole number"),
-    (dict(a_over_L=1.0), r"a_over_L \(trolley position a/L\) must be between 0.01 and 0.99 -, got 1 -"),
+    (dict(a_over_L=1.0), r"a_over_L \(trolley position a/L\) must be between 0.01 and 0.99, got 1"),
     (dict(a_over_L=0.0), r"a_over_L"),
     (dict(span=0.5), r"span \(span of the girder L\) must be between 1 and 100 m, got 0.5 m"),
     (dict(EI=-1.0), r"EI \(bending stiffness of the girder EI\) must be a finite number > 0 N m\^2"),

@@ -150,13 +150,20 @@ def legends_on_data(fig):
 
 
 def settings(explorer):
-    """The start, then each slider at its minimum and at its maximum (one at a time)."""
+    """The start, then each slider at its minimum and at its maximum (one at a time), then every
+    slider at its minimum at once and every slider at its maximum at once (a heavy girder mass
+    together with a heavy girder column, a long span with a heavy load and a long T)."""
     yield "start", None, None
+    ranges = {}
     for name, slider in explorer.sliders.items():
         if isinstance(slider, (W.FloatSlider, W.IntSlider, W.FloatLogSlider)):
-            low, high = slider_range(slider)  # a FloatLogSlider's min and max are exponents
-            yield f"{name}=min", slider, low
-            yield f"{name}=max", slider, high
+            low, high = ranges[name] = slider_range(slider)  # a FloatLogSlider's min and max are exponents
+            yield f"{name}=min", [slider], [low]
+            yield f"{name}=max", [slider], [high]
+    if len(ranges) > 1:
+        sliders = [explorer.sliders[name] for name in ranges]
+        yield "all=min", sliders, [low for low, _ in ranges.values()]
+        yield "all=max", sliders, [high for _, high in ranges.values()]
 
 
 @pytest.mark.parametrize("lecture", [False, True], ids=["notebook", "lecture"])
@@ -171,14 +178,14 @@ def test_no_text_covers_another(cls, lecture, monkeypatch, request):
     explorer = cls()
     explorer.widget
     found = {}
-    for what, slider, value in settings(explorer):
-        if slider is not None:
-            start = slider.value
+    for what, sliders, values in settings(explorer):
+        starts = [slider.value for slider in sliders or []]
+        for slider, value in zip(sliders or [], values or []):
             slider.value = value
         problems = overlaps(explorer.fig) + over_the_edge(explorer.fig) + legends_on_data(explorer.fig)
         if problems:
             found[what] = problems
-        if slider is not None:
+        for slider, start in reversed(list(zip(sliders or [], starts))):
             slider.value = start
     assert not found, f"{cls.__name__}: texts overlap: {found}"
 

@@ -72,7 +72,8 @@ def draw_mass_reduction(fig, reference, t_end):
     h.ax_q.set_xlabel("Time $t$ [s]")
     h.ax_q.set_ylabel("Girder deflection $q_1$ [mm]")
     h.ax_q.grid(alpha=0.3)
-    h.ax_q.legend(fontsize=8.5, loc="best")
+    # under the figure, never on the curves: a heavy m1 swings over the whole panel
+    fig.legend(*h.ax_q.get_legend_handles_labels(), loc="outside lower right", ncols=4, fontsize=8.5)
     return h
 
 

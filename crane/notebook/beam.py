@@ -88,11 +88,12 @@ class BeamExplorer(LiveFigure):
         self._widget.children = (controls, *self._widget.children[1:])
         self.update()
         # the layout runs once, with tick labels as wide as the sliders make them (six characters,
-        # "-0.010"), so that the two-line y labels stay inside the figure at every other setting
+        # "-101.0": a long span's 145 mm with a half-step decimal, "142.5", is five), so that the
+        # two-line y labels stay inside the figure at every other setting
         f = self.figure
         limits = [(ax, ax.get_ylim()) for ax in (f.ax_span, f.ax_q, f.ax_m)]
         for ax, _ in limits:
-            ax.set_ylim(-0.0125, 0.0275)
+            ax.set_ylim(-101.0, -99.0)
         freeze_layout(self.fig)
         for ax, _ in limits:
             ax._crane_fitted = False  # fit_y fits afresh, not to the layout's limits

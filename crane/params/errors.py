@@ -17,6 +17,22 @@ class DataFileError(CraneInputError):
     """A data file is malformed; the message names the file, the line and the problem."""
 
 
+def range_message(name, low, high, unit, got):
+    """The one line that says ``name`` must lie in [``low``, ``high``] and what it ``got`` [unit].
+
+    A ratio's unit ``"-"`` is left out of the sentence (it reads as punctuation there).
+
+    Examples
+    --------
+    >>> range_message("m2 (load mass)", 1, 1e6, "kg", 1e-300)
+    'm2 (load mass) must be between 1 and 1e+06 kg, got 1e-300 kg'
+    >>> range_message("a_over_L (trolley position a/L)", 0.01, 0.99, "-", 1.5)
+    'a_over_L (trolley position a/L) must be between 0.01 and 0.99, got 1.5'
+    """
+    unit = "" if unit in ("-", "") else f" {unit}"
+    return f"{name} must be between {low:g} and {high:g}{unit}, got {got:g}{unit}"
+
+
 def check_positive(name, value, unit, *, allow_zero=False):
     """Return ``float(value)`` if it is finite and > 0 (or >= 0), else raise.
 

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from crane.params.errors import CraneInputError, DataFileError, check_array, check_positive
+from crane.params.errors import CraneInputError, DataFileError, check_array, check_positive, range_message
 from crane.params.sliders import SLIDER_REGISTRY, VARIED_SLIDERS, Slider, nice_step  # noqa: F401 (importers use Slider, nice_step)
 from crane.params.table1 import SI_UNITS, TABLE1_CSV, load_table1
 
@@ -100,8 +100,7 @@ def check_field(name, value):
     value = check_positive(f"{name} ({meaning})", value, unit, allow_zero=zero_ok)
     low, high = RANGES[name]
     if not low <= value <= high:
-        raise CraneInputError(f"{name} ({meaning}) must be between {low:g} and {high:g} {unit}, "
-                              f"got {value:g} {unit}")
+        raise CraneInputError(range_message(f"{name} ({meaning})", low, high, unit, value))
     return value
 
 
@@ -115,7 +114,7 @@ def check_beam_field(name, value):
     >>> check_beam_field("a_over_L", 1.0)
     Traceback (most recent call last):
     ...
-    crane.params.errors.CraneInputError: a_over_L (trolley position a/L) must be between 0.01 and 0.99 -, got 1 -
+    crane.params.errors.CraneInputError: a_over_L (trolley position a/L) must be between 0.01 and 0.99, got 1
     """
     meaning, unit, zero_ok = BEAM_FIELDS[name]
     low, high = RANGES[name]
@@ -129,8 +128,8 @@ def check_beam_field(name, value):
     array = check_array(f"{name} ({meaning})", value, unit, allow_zero=zero_ok)
     bad = (array < low) | (array > high)
     if bad.any():
-        raise CraneInputError(f"{name} ({meaning}) must be between {low:g} and {high:g} {unit}, "
-                              f"got {float(array[bad].flat[0]) if array.ndim else float(array):g} {unit}")
+        raise CraneInputError(range_message(f"{name} ({meaning})", low, high, unit,
+                                            float(array[bad].flat[0]) if array.ndim else float(array)))
     return float(array) if array.ndim == 0 else array
 
 
@@ -251,9 +250,8 @@ def vary(params, **sliders):
         bad = ~np.isfinite(a) | (a < low) | (a > high)
         if bad.any():
             meaning, unit, _ = FIELDS[name]
-            raise CraneInputError(
-                f"{name} ({meaning}) must be between {low:g} and {high:g} {unit}, got "
-                f"{float(a[bad].flat[0]):g} {unit}" + ("" if name in given else " from the slider rules"))
+            raise CraneInputError(range_message(f"{name} ({meaning})", low, high, unit, float(a[bad].flat[0]))
+                                  + ("" if name in given else " from the slider rules"))
     return out
 
 
