@@ -62,7 +62,7 @@ class MotionFigure:
     weight_text : Annotation or None
     reference_lines : list of Line2D
         The grey reference run (the crane's own values) in both q1 panels; empty without one.
-    T_line, speed_line, speed_text
+    T_line, speed_line
         Lifting: the end of the start and the nominal speed.
     stop_lines, tk_line, held_spans, phase_texts, floor_note
         Braking: the drum stop on every time axis, t = t_k, the "held" phase (shaded), the
@@ -75,7 +75,7 @@ class MotionFigure:
         self.S_line = self.weight_line = self.q2_line = self.q3dot_line = self.q3_line = None
         self.weight_text = None
         self.reference_lines, self.ref_t, self.ref_q1 = [], np.zeros(0), np.zeros(0)
-        self.T_line = self.speed_line = self.speed_text = None
+        self.T_line = self.speed_line = None
         self.stop_lines, self.tk_line, self.held_spans, self.phase_texts, self.floor_note = [], None, [], (), None
 
     @property
@@ -154,10 +154,9 @@ def draw_motion(fig, case, reference=None, *, reference_label="Table 1, paper's 
     if case == "lifting":
         h.T_line = h.ax_q1.axvline(np.nan, color="C2", ls=":", lw=1.2, label="end of start $t = T$")
         if h.ax_drum is not None:
-            h.speed_line = h.ax_drum.axhline(np.nan, color="C4", ls=":", lw=1, label="nominal $v$")
-            h.speed_text = h.ax_drum.annotate("nominal $v$", (0.0, np.nan), xycoords=("axes fraction", "data"),
-                                              xytext=(4, 3), textcoords="offset points", ha="left",
-                                              va="bottom", color="C4", fontsize="small")
+            # named in the legend row, not by a text on the panel: the curve runs through any
+            # place beside the line (at a short T it sits on the line from the panel's left edge)
+            h.speed_line = h.ax_drum.axhline(np.nan, color="C4", ls=":", lw=1, label="nominal speed $v$")
     else:
         style = dict(color="C3", ls="--", lw=1.2)
         h.stop_lines = [ax.axvline(np.nan, **style) for ax in (h.ax_q1, h.ax_S, h.ax_q2, h.ax_drum)
@@ -181,6 +180,8 @@ def _legend_row(h):
     sliders do (the panel's point is its largest swings, wherever they are)."""
     h.fig.legends.clear()
     handles, labels = h.ax_q1.get_legend_handles_labels()
+    if h.speed_line is not None:  # the drum panel's one mark
+        handles, labels = handles + [h.speed_line], labels + [h.speed_line.get_label()]
     h.fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.93 if h.panels == "all" else 0.87),
                  ncols=len(handles), frameon=False, fontsize="small", borderaxespad=0.0, columnspacing=1.5)
 
@@ -222,7 +223,6 @@ def show_motion(h, result, title=None):
         h.T_line.set_xdata([p.T, p.T])
         if h.speed_line is not None:
             h.speed_line.set_ydata([p.v_diz, p.v_diz])
-            h.speed_text.xy = (0.0, p.v_diz)
             fit_y(h.ax_drum, d["q3_dot"], p.v_diz, floor=0.0)
     else:
         _show_braking(h, result)
