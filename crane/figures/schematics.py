@@ -408,6 +408,11 @@ class ThreeMassDrawing:
                                       ("weight", "0.4", "$m_2 g$")):
                 self.arrows[name] = arrow(ax, (0, 0), (0, 1), color=color)
                 self.arrow_labels[name] = ax.text(0, 0, text, color=color, fontsize=11.5, ha="left", va="center")
+            # the force's labels clear of m3's guide rails (they run through the places beside the
+            # arrows): F left of its arrow, above the rails and m3 (q3's label is on the right);
+            # the girder's reaction left of its arrow
+            self.arrow_labels["F"].set(verticalalignment="bottom", horizontalalignment="right")
+            self.arrow_labels["F_reaction"].set_horizontalalignment("right")
             if case == "braking":
                 self.arrows["v"] = arrow(ax, (0, 0), (0, 1), color=COORD, lw=1.2, linestyle="--")
                 self.arrow_labels["v"] = ax.text(0, 0, r"$\dot q_3(0) = v_{diz}$", color=COORD, fontsize=10.5,
@@ -462,8 +467,8 @@ class ThreeMassDrawing:
         self._set_arrow("weight", (0.0, yw), (0.0, yw - 0.4), (0.1, -0.22))
         length = self._force_length * max(force_ratio, 0.0)
         top3 = m3_bottom + M3_H
-        self._set_arrow("F", (0.0, top3), (0.0, top3 + length), (0.1, 0.6 * length + 0.05))
-        self._set_arrow("F_reaction", (-1.15, m1_top + length), (-1.15, m1_top), (0.1, length / 2))
+        self._set_arrow("F", (0.0, top3), (0.0, top3 + length), (-0.1, max(guide_top, top3) + 0.03 - top3))
+        self._set_arrow("F_reaction", (-1.15, m1_top + length), (-1.15, m1_top), (-0.1, -length / 2))
         if "v" in self.arrows:
             self._set_arrow("v", (-1.1, y3 + 0.2), (-1.1, y3 - 0.3), (-0.08, 0.0))
 
