@@ -293,8 +293,9 @@ def draw_map(fig, where):
 
     h = MapFigure()
     h.fig = fig
+    # the top band holds the title and, under it, the legend: nothing is written on the map
     grid = fig.add_gridspec(1, 2, width_ratios=(1.0, 0.03), wspace=0.03, left=0.085, right=0.89,
-                            bottom=0.11, top=0.92)
+                            bottom=0.11, top=0.85)
     h.ax = fig.add_subplot(grid[0, 0])
     h.cax = fig.add_subplot(grid[0, 1])
     h.ax.set_facecolor("0.82")   # masked cells (outside the model) show this grey
@@ -302,7 +303,7 @@ def draw_map(fig, where):
     (h.star,) = h.ax.plot([], [], "*", ms=24, color="white", mec="k", mew=1.5, zorder=6, label=where)
     (h.jerk_line,) = h.ax.plot([], [], color="#c0392b", lw=3.0, zorder=5,
                                label=r"$b_2 v = m_2 g$: load jerked off (grey: outside the model)")
-    h.title = h.ax.set_title("")
+    h.title = h.ax.set_title("", pad=2.6 * text_size(9) + 4.0)  # above the legend's row (show_map)
     h.mesh = h.contours = h.highlight = None
     return h
 
@@ -357,5 +358,7 @@ def show_map(h, spec, sweep, values, reference, jerk=None):
     legend = ax.get_legend()
     if legend is not None:
         legend.remove()
-    ax.legend(handles=handles, loc="upper right", fontsize=text_size(9), framealpha=0.9)
+    size = text_size(9)
+    ax.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=len(handles),
+              fontsize=size, frameon=False, borderaxespad=0.3, handlelength=1.5, markerscale=0.6)
     h.title.set_text(spec.label)
