@@ -1304,8 +1304,147 @@ INPUTS["10"].append(Input("nb10-06", "eq. (1)'s 0.493 agrees with $48/\\pi^4$", 
 
 
 # ==== claims of size in words, whose sentence quotes no claimed number =========================
+from crane.analysis import crane_design as cd                            # noqa: E402
+from crane.params import crane_file as cf                                # noqa: E402
+from crane.params import sections as sc                                  # noqa: E402
+from crane.physics.beam import static_deflection_exact, static_moment_exact  # noqa: E402
+
+
+def midspan_is_worst():
+    """How far [a/L] from midspan the static moment P a(L − a)/L and the deflection under the load
+    P a² b²/(3 E I L) peak, over trolley positions a/L = 0.01 … 0.99 (0 if both peak at midspan)."""
+    a = np.linspace(0.01, 0.99, 99)
+    moment = [static_moment_exact(1.0, x, 1.0) for x in a]
+    deflection = [static_deflection_exact(1.0, x, x, 1.0, 1.0) for x in a]
+    return max(abs(a[int(np.argmax(moment))] - 0.5), abs(a[int(np.argmax(deflection))] - 0.5))
+
+
+def presets():
+    """The package's illustrative cranes (notebook 10), by name: their crane files' specifications."""
+    return {n: cf.load_preset(n) for n in cf.preset_names() if n != cf.TABLE1_PRESET}
+
+
+def table1_against_presets():
+    """Table 1's load and girder mass over the smallest of the presets' (the larger of the two ratios)."""
+    specs = presets().values()
+    return max(P.m2 / min(s.rated_load for s in specs), (P.m1 / 0.493) / min(cd.girder_mass(s) for s in specs))
+
+
+def preset_keys():
+    """The most keys any preset's crane file holds."""
+    def leaves(d):
+        return sum(leaves(v) if isinstance(v, dict) else 1 for v in d.values())
+    return max(leaves(cf.preset_data(n)) for n in presets())
+
+
+def share_of_rolled_sections_below(name):
+    """The share of the section table's rolled sections with a smaller I_y than ``name``."""
+    I = sc.rolled_section(name).I_y
+    table = sc.rolled_table()
+    return sum(sc.rolled_section(k).I_y < I for k in table) / len(table)
+
+
+def maxima_above(zeta, noise=0.01):
+    """How many maxima of a free decay after release stand above ``noise`` (a share of x0)."""
+    d = float(decay.decrement_from_damping_ratio(zeta))
+    return sum(1 for k in range(1, 10_000) if math.exp(-k * d) > noise)
+
+
+def held_force_over_Q():
+    """The brake's mean holding force over Q once the drum has stopped (braking, Table 1)."""
+    r = run("braking")
+    held = r.phase_index == [ph.name for ph in r._phases].index("held")
+    return float(r.hoist_force[held].mean()) / P.Q
+
+
+def smaller_psi_larger_peak():
+    """Peak deflection with a 500 kg load over Table 1's, if its ψ is smaller (else 0)."""
+    heavy = lift(load=500.0)
+    return heavy.q1_max_m / lift().q1_max_m if heavy.psi_girder < lift().psi_girder else 0.0
+
+
+def few_modes_against_three_masses(most=8):
+    """The smallest error of the beam's ψ_M with 1 … ``most`` modes against the converged ψ_M, over the
+    three-mass model's error against it."""
+    study = beam_study()
+    conv, three = study["converged"]["psi_moment"], study["three_mass_error"]["psi_moment"]
+    return min(abs(beam(n).psi_moment / conv - 1) for n in range(1, most + 1)) / three
+
+
+def moment_where_three_masses_are_furthest_off():
+    """The peak moment at the trolley position where three masses overestimate ψ_M most, over the largest."""
+    rows = trolley_rows()
+    worst = max(rows, key=lambda a: rows[a]["error_moment"])
+    return rows[worst]["moment_max_N_m"] / max(r["moment_max_N_m"] for r in rows.values())
+
+
+def position_of_the_largest_moment():
+    rows = trolley_rows()
+    return max(rows, key=lambda a: rows[a]["moment_max_N_m"])
+
+
 SIZES = {key: [] for key in CLAIMS}
+SIZES["00"] = [
+    Size("nb00-02", "is stressed most", midspan_is_worst, lambda r: r < 0.006,
+         "of all trolley positions, the static moment and the deflection under the load peak at midspan"),
+    Size("nb00-04", "pulls with more than the", lambda: P.F_din, lambda r: r > 0,
+         "F_p − Q = F_din (1 − t²/T²) > 0 for t < T: Table 1's F_din = 1 kN"),
+    Size("nb00-04", "$F_k$ larger than the", lambda: P.F_k / P.Q, lambda r: r > 1,
+         "Table 1's F_k over Q = m2 g: 1.03"),
+    Size("nb00-21", "the square of a large gear ratio makes a small motor rotor look heavy",
+         lambda: cd.mechanism_masses(presets()["workshop-5t"])[0] / presets()["workshop-5t"].rated_load,
+         lambda r: r > 1, "notebook 10's workshop-5t preset: a 0.035 kg m² rotor at 1440 rpm geared to a hook at "
+         "0.133 m/s appears at the rope as 58 t, 12 times the 5 t load"),
+]
+SIZES["01"] = [
+    Size("nb01-07", "looks like a small, light crane", table1_against_presets, lambda r: r < 0.25,
+         "Table 1's 250 kg load and 152 kg girder against the smallest of the package's four illustrative "
+         "cranes (2 t, a 771 kg girder): an eighth and a fifth"),
+]
+SIZES["02"] = [
+    Size("nb02-04", "such a small rolled beam", lambda: share_of_rolled_sections_below("IPE 220"),
+         lambda r: r < 0.25, "of the section table's 66 rolled sections (IPE, HEA, HEB), 16 have a smaller I_y "
+         "than the IPE 220 (its bottom quarter); the inferred I is 0.85 of its 2770 cm⁴"),
+    Size("nb02-06", "stretches more than a straight bar", lambda: rope_modulus_table1(P) / E_STEEL,
+         lambda r: r < 1, "Table 1's rope modulus on its metallic area over steel's 210 GPa: 0.36"),
+]
+SIZES["03"] = [
+    Size("63c16d89", "whose decrement is small", lambda: delta_decay(0.02) / delta_decay(), lambda r: r < 0.1,
+         "the lightly damped girder's δ (ζ = 0.02: 0.126) against Table 1's girder's 3.67: 1/29"),
+    Size("18ba27d4", "gives few maxima above the noise", lambda: maxima_above(zeta1()), lambda n: n <= 2,
+         "maxima after release above a noise of 1 % of x0: 1 with ζ = 0.5, 14 with ζ = 0.05 (the 'many')"),
+]
+SIZES["05"] = [
+    Size("608c257d", "pull less than the weight", lambda: (P.Q - 3 * P.F_din) / P.Q, lambda r: r < 0,
+         "eq. (5) continued to t = 2T: Q − 3 F_din, negative with Table 1 (−547.5 N)"),
+    Size("608c257d", "needs a larger $F_{din}$", lambda: P.varied(T=P.T / 2).F_din / P.F_din, lambda r: r > 1,
+         "the slider rule's F_din with T halved over Table 1's: 2"),
+    Size("06a81eeb", "to about $Q$ and rings", held_force_over_Q, lambda r: abs(r - 1) < 0.05,
+         "the mean holding force once the drum has stopped, over Q: 1.000"),
+]
+SIZES["06"] = [
+    Size("57c4eac4", "deflects more than under the load at rest", lambda: lift().psi_girder, lambda r: r > 1,
+         "the lifting start's ψ = q1,max/q1st: 1.473"),
+    Size("dd7c9bd4", "Most of\n   $F_{din}$ accelerates", lambda: P.m3_lifting / (P.m2 + P.m3_lifting),
+         lambda r: r > 0.5, "the mechanism's share of the accelerated mass, m3/(m2 + m3): 0.94"),
+    Size("dd7c9bd4", "A smaller dynamic factor does not mean a smaller deflection", smaller_psi_larger_peak,
+         lambda r: r > 1, "with 500 kg ψ falls (1.473 to 1.242) while the peak rises (1.911 to 3.223 mm): 1.69"),
+]
 SIZES["07"] = [
     Size("e2ae3b6d", "stop a much smaller mass", lambda: (P.m2 + P.m3_braking) / (P.m2 + P.brake_inertia),
          lambda r: r > 3, "the model's m2 + m3 over eq. (9)'s m2 + J_k: 5.83"),
+]
+SIZES["09"] = [
+    Size("nb09-09", "a beam model of a few modes", few_modes_against_three_masses, lambda r: r > 1,
+         "with 1 to 8 modes the beam's ψ_M is at least 4.9 % off the converged 1.461, three masses 0.85 %"),
+    Size("nb09-12", "where the moment is small", moment_where_three_masses_are_furthest_off, lambda r: r < 0.25,
+         "at a/L = 0.05, where three masses are furthest off, the peak moment is 0.18 of the largest (midspan)"),
+    Size("nb09-12", "the largest moment comes with the trolley at midspan", position_of_the_largest_moment,
+         lambda a: a == 0.5, "of the trolley positions 0.05 … 0.5, the peak moment is largest at a/L = 0.5"),
+]
+SIZES["10"] = [
+    Size("nb10-01", "a small TOML file", preset_keys, lambda n: n < 30,
+         "the presets' crane files hold 19 to 23 keys each"),
+    Size("nb10-07", "values for a few sizes", lambda: len(sc.HANDBOOK), lambda n: n <= 10,
+         "7 handbook sizes beside the table's 66 rolled sections"),
 ]

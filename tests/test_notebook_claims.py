@@ -176,11 +176,41 @@ def test_a_changed_number_fails():
 
 
 # -- words of size: each is backed by a number ----------------------------------------------------
-#: Words that claim a size. "How far" and "the very start" are not claims.
+#: Words that claim a size. Not claims, by rule: "how far", "the very start", a question "how large"
+#: or "where is ψ large", "about" meaning "concerning" (says/say/tells/does not, about; a heading
+#: "**About") or "around" (oscillate about zero, ring down about the static state), and "typical"
+#: as the label of an assumption given without a source (a typical range, value, section-table value).
 SIZE_WORDS = re.compile(r"\b(barely|hardly|negligibl[ey]|slightly|tiny|almost|practically|a little|"
                         r"(?<!how )(?<!as )far (?:more|less|ahead|below|above|softer|stiffer|larger|smaller|from)|"
                         r"(?:so )?much (?:more|less|smaller|larger|lower|higher|faster|slower|stiffer|softer)|"
-                        r"very (?!start)|well (?:below|above)|strongly|close to)\b", re.I)
+                        r"very (?!start)|well (?:below|above)|strongly|close to|"
+                        r"(?<!how )(?<!where is ψ )(?:small(?:er|est)?|large(?:r|st)?)|few(?:er|est)?|none|"
+                        r"always|never|typical(?:ly)?(?! (?:steel )?range| value| section-table value)|"
+                        r"(?<!\*\*)(?<!say )(?<!says )(?<!tells )(?<!not, )about(?! zero\b| the static state)|"
+                        r"less than|more than|most)\b", re.I)
+
+#: Size words that claim no size, each with the reason: (notebook, the exact phrase, once in the
+#: notebook's markdown, that holds the word; why it is not a claim of size).
+NOT_SIZE = [
+    ("01", "accepted by most authors", "the paper's words, quoted"),
+    ("01", "the first form of vibration\nmatters most", "what the paper says, reported"),
+    ("01", "is never overwritten", "what the export does with files"),
+    ("02", "(about 0.5 to 0.6,", "the range of an assumed input (a rope's fill factor, in INPUTS), not a computed size"),
+    ("02", "the largest entry is 1", "how the mode shapes are scaled"),
+    ("03", "the largest samples are not the maxima", "names which samples: the method, not a size"),
+    ("03", "the largest samples scatter", "names which samples (the scatter is the figure's output)"),
+    ("03", "How far a larger\npeak would raise", "a conditional: no peak's size is claimed"),
+    ("03", "only if none of it is", "a condition of logic, not a size"),
+    ("03", "none for its crane", "what the paper does not give"),
+    ("06", "the largest error against the step", "names the plotted quantity"),
+    ("08", "the figures are large", "the lecture page's layout, not a quantity of the model"),
+    ("08", "none adjusted", "the method: no number is fitted"),
+    ("09", "the largest $N$ for", "names which N is taken as converged"),
+    ("10", "the data sheet gives none", "what a data sheet leaves out"),
+    ("10", "means none", "what an empty field of the crane file means"),
+    ("10", "The linear model has none of them", "what the model's equations contain, not a size"),
+    ("10", "never writes over a file there", "what the command does with files"),
+]
 #: Where a sentence ends: a full stop, ? or ! before a space or line end, not after an abbreviation.
 SENTENCE_END = re.compile(r"(?<!\beq)(?<!\bEq)(?<!\be\.g)(?<!\bi\.e)(?<!\bFig)(?<!\bFigs)(?<!\bcf)[.?!](?=\s)|\n\s*\n")
 
@@ -191,8 +221,20 @@ def sentence_span(text, pos):
     return (starts[-1] if starts else 0), (end.start() if end else len(text))
 
 
-def unbacked_size_words(cells, claims, sizes):
-    """Size words in ``cells`` (id -> text) whose sentence quotes no claim and that no Size entry covers."""
+def not_size_spans(cells, phrases):
+    """{cell: [(start, end)]} of each phrase of ``phrases``; each must occur exactly once in ``cells``."""
+    out = {}
+    for phrase in phrases:
+        where = [(cell, text.index(phrase)) for cell, text in cells.items() for _ in range(text.count(phrase))]
+        assert len(where) == 1, f"{phrase!r} occurs {len(where)} times in the notebook's markdown"
+        cell, start = where[0]
+        out.setdefault(cell, []).append((start, start + len(phrase)))
+    return out
+
+
+def unbacked_size_words(cells, claims, sizes, not_size=()):
+    """Size words in ``cells`` (id -> text) whose sentence quotes no claim, that no Size entry covers
+    and that no phrase of ``not_size`` (claims of no size) holds."""
     spans = {}
     for claim in claims:
         spans.setdefault(claim.cell, []).append(claim_span(cells, claim))
@@ -200,6 +242,8 @@ def unbacked_size_words(cells, claims, sizes):
     for size in sizes:
         start = locate(cells, size.cell, size.text)
         covered.setdefault(size.cell, []).append((start, start + len(size.text)))
+    for cell, found in not_size_spans(cells, not_size).items():
+        covered.setdefault(cell, []).extend(found)
     loose = []
     for cell, text in cells.items():
         for m in SIZE_WORDS.finditer(text):
@@ -215,7 +259,8 @@ def unbacked_size_words(cells, claims, sizes):
 @pytest.mark.parametrize("key", KEYS)
 def test_size_words_are_backed(key):
     """Every "much", "hardly", "close to" … stands in a sentence with a claimed number, or has a Size entry."""
-    loose = unbacked_size_words(markdown_cells(key), registry.CLAIMS[key], registry.SIZES[key])
+    loose = unbacked_size_words(markdown_cells(key), registry.CLAIMS[key], registry.SIZES[key],
+                                [phrase for k, phrase, _ in NOT_SIZE if k == key])
     assert not loose, "size words without a number behind them:\n" + "\n".join(loose)
 
 
@@ -236,3 +281,33 @@ def test_an_unbacked_size_word_is_found():
     claim = registry.Claim("a", "16 % of", lambda: 16.0)
     assert len(unbacked_size_words({"a": "The girder barely swings back, to 16 % of x0."}, [claim], [])) == 0
     assert len(unbacked_size_words(cells, [registry.Claim("a", "16 % of", lambda: 16.0)], [])) == 1
+
+
+def test_an_unbacked_small_or_none_is_found():
+    """A planted "small" and "none" with no number fail; a Size entry backs one, an exemption excuses the other."""
+    cells = {"a": "The girder's decrement is small. The paper gives none for its crane."}
+    assert len(unbacked_size_words(cells, [], [])) == 2
+    size = registry.Size("a", "decrement is small", lambda: 0.03, lambda r: r < 0.1, "against 1")
+    assert len(unbacked_size_words(cells, [], [size])) == 1
+    assert unbacked_size_words(cells, [], [size], ["gives none for its crane"]) == []
+    # an exemption covers its own phrase only: the same word elsewhere still fails
+    more = {"a": cells["a"] + " Its mass is none the less large."}
+    assert len(unbacked_size_words(more, [], [size], ["gives none for its crane"])) == 2
+
+
+def test_the_rules_that_exempt_words_are_narrow():
+    """Questions, "about" as "concerning"/"around" and the label "typical range" are not claims; the same
+    words claiming a size are."""
+    not_claims = ["How large is it?", "where is ψ large?", "what Table 1 says about the girder",
+                  "**About $Q$.**", "oscillate about zero", "a typical range, given without a source"]
+    claims = ["the error is large", "it falls to about $Q$", "about the same", "a typical crane", "it is small",
+              "few maxima", "none of the load", "the girder always swings back", "less than the weight", "most of it"]
+    assert [t for t in not_claims if SIZE_WORDS.search(t)] == []
+    assert [t for t in claims if not SIZE_WORDS.search(t)] == []
+
+
+def test_every_exemption_and_size_entry_holds_a_size_word():
+    """No entry is stale: each Size snippet and NOT_SIZE phrase holds a word the scanner finds."""
+    stale = [f"{k}: {p!r}" for k, p, _ in NOT_SIZE if not SIZE_WORDS.search(p)]
+    stale += [f"{k}: {s.text!r}" for k, sizes in registry.SIZES.items() for s in sizes if not SIZE_WORDS.search(s.text)]
+    assert not stale, "entries without a size word:\n" + "\n".join(stale)
