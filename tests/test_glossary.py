@@ -3,7 +3,7 @@
 The glossary is ``docs/glossary.md``: one table row per term, with the notebook that defines it.
 ``TERMS`` below says, for each row, how the term is written in the notebooks (a regular expression)
 and which sentence defines it (a snippet that occurs exactly once in that notebook's markdown).
-Reading the notebooks 00 to 08 in order, cell by cell, a use of a term in a cell before the
+Reading the notebooks 00 to 10 in order, cell by cell, a use of a term in a cell before the
 defining cell is an error, unless
 
 * the line of the use links to the defining notebook, to a later notebook or to the glossary (a plain
@@ -53,6 +53,7 @@ TERMS = {
     "rope modulus × fill factor": (r"E_u\\?,?\\kappa|fill factor", "its metallic area is a fill factor $\\kappa$"),
     "mass matrix": (r"mass matrix", "$M\\ddot q + K q = 0$ with the mass matrix"),
     "rigid-body mode, rope mode, girder mode": (r"rigid-body mode|rope mode|girder mode", "- **the drum's rigid-body mode"),
+    "mode shape": (r"mode shape", "A motion $q = \\varphi\\cos\\omega t$ needs"),
     "natural and damped angular frequency": (r"\\omega_[nd]", "$$\\omega_n = \\sqrt{c_1/m_1}, \\qquad"),
     "light-damping approximation": (r"light-damping", "the **light-damping\napproximation**"),
     "critical damping": (r"critical damping|of critical\b", "(critical, $\\zeta = 1$, is the least damping"),
@@ -72,7 +73,22 @@ TERMS = {
     "hoisting class": (r"HC[1-4]|hoisting class", "**hoisting class** HC1–HC4 is chosen by"),
     "hoist drive class, characteristic hoisting speed": (r"HD[1-5]|drive class|v_h\b", "**characteristic hoisting speed** $v_h$"),
     "hoist load factor": (r"\bHLF\b", "hoist load factor $HLF$"),
+    "EN 13001-2's dynamic factor": (r"\\varphi_\{?2(?![0-9])|φ2|φ_2|\\beta_2|β2|β_2",
+                                    "$\\varphi_2 = \\varphi_{2,min} + \\beta_2 v_h$, drive class HD1"),
     "readings A, B, C": (r"reading [ABC]\b", "The three readings below"),
+    "mass per length": (r"\\mu(?![_a-z])|μ(?!m)|mass per length", "mass per length\n$\\mu$ (the girder with what rides along it)"),
+    "modes of the beam, modal model": (r"modal model|\$N\$|\$N\s*=", "as a sum of the bare beam's\nown modes"),
+    "modal mass, modal stiffness": (r"modal mass|modal stiffness|(?<![\\A-Za-z])[mk]_n(?![a-z])",
+                                    "with the **modal mass** and **modal stiffness**"),
+    "modal coordinates, mode values at the trolley": (r"\\eta_n|\\varphi_n", "\\varphi_n = \\sin\\frac{n\\pi a}{L}"),
+    "trolley position": (r"(?<![A-Za-z])a/L", "The trolley stands at $x = a$ and carries the rope there"),
+    "modal damping": (r"modal damping|(?<![A-Za-z])b_n(?![a-z])", "(modal damping)"),
+    "deflection, midspan and moment factors": (r"\\psi_\{q1\}|\\psi_\{mid\}|\\psi_M|ψ_M|ψ_q1|psi_moment|moment factor",
+                                               "$\\psi_{q1} = q_{1,max}/q_{1st}$, the deflection under the trolley"),
+    "long span": (r"long span", "The second crane is a **long span**"),
+    "quasi-static stiffness, mass factor at the trolley": (r"c\(a\)|\\kappa\(a\)|quasi-static stiffness",
+                                                          "quasi-static stiffness under the load"),
+    "crane file, preset": (r"crane file|preset", "A crane file is a small TOML file"),
 }
 
 LINK = re.compile(r"\]\(([^)]+)\)")
