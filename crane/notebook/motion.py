@@ -155,7 +155,8 @@ class MotionExplorer(LiveFigure):
         sigma = girder_stress(s.q1_max_m)
         q1_ref = lifting_reference_peak() * MM
         stress = ("girder stress σ at the peak",
-                  f"{sigma * MPA:.2f} MPa <small>(scale calibrated: the paper's σ<sub>u</sub> = 80.64 MPa "
+                  f"{sigma * MPA:.2f} MPa <small>(scale calibrated: the paper's σ<sub>u</sub> = "
+                  f"{SIGMA_LIFTING_PAPER * MPA:.2f} MPa "
                   f"at the Table-1 lifting peak {q1_ref:.3f} mm; measured from the girder deflected "
                   f"by its own weight)</small>") if self.is_table1 else (
                   "girder stress σ at the peak", "<small>not shown: the workbook's stress scale is calibrated "
@@ -346,8 +347,9 @@ class BrakingExplorer(MotionExplorer):
             ("lifting peak, same load, speed, rope (T = "
              f"{self.base.T:g} s)", f"{cmp['q1_max_lifting_m'] * MM:.3f} mm"),
             ("ratio of peaks lifting/braking", f"{cmp['ratio_model']:.3f} "
-             + (f"<small>(paper σ<sub>u</sub>/σ<sub>k</sub> = 80.64/60.48 = "
-                f"{SIGMA_LIFTING_PAPER / SIGMA_BRAKING_PAPER:.3f})</small>" if self.is_table1 else "")),
+             + (f"<small>(paper σ<sub>u</sub>/σ<sub>k</sub> = {SIGMA_LIFTING_PAPER * MPA:.2f}/"
+                f"{SIGMA_BRAKING_PAPER * MPA:.2f} = {SIGMA_LIFTING_PAPER / SIGMA_BRAKING_PAPER:.3f})</small>"
+                if self.is_table1 else "")),
             ("model", VARIANT_LABELS[self.variant.value]),
         ]
         return rows
