@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The figures' tests with another Matplotlib than the lock's, e.g. the lowest the range allows:
 #   bash scripts/test-matplotlib.sh 3.10.9                 the figures' tests (below)
-#   bash scripts/test-matplotlib.sh 3.10.9 tests/test_cli.py   other pytest arguments instead
+#   bash scripts/test-matplotlib.sh 3.10.9 tests/cli/test_cli.py   other pytest arguments instead
 # A venv .venv-matplotlib-VERSION with the lock's versions (constraints.txt) except Matplotlib,
 # made once. The live figures read private names of Matplotlib (crane/figures/mpl_private.py)
 # and lay text out with its metrics: the range in requirements.txt is the one these tests passed
@@ -29,6 +29,6 @@ if [ ! -f "$VENV/ready" ] || ! "$VENV/bin/python" -c "import matplotlib, sys; sy
 fi
 echo "test-matplotlib: $("$VENV/bin/python" -c 'import matplotlib; print("matplotlib", matplotlib.__version__)')"
 if [ $# = 0 ]; then
-  set -- tests/test_mpl_private.py tests/test_figure_view.py tests/test_text_overlap.py tests/test_figures.py
+  set -- tests/figures/test_mpl_private.py tests/notebook/test_figure_view.py tests/figures/test_text_overlap.py tests/figures/test_figures.py
 fi
 exec "$VENV/bin/python" -m pytest -p no:cacheprovider "$@"

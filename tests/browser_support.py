@@ -1,4 +1,4 @@
-"""Servers and page helpers for the browser tests (``tests/test_browser.py``).
+"""Servers and page helpers for the browser tests (``tests/browser/test_browser.py``).
 
 - :func:`jupyterlab` and :func:`voila` start a server on 127.0.0.1 on a free
   port, wait until it answers (failing with the server log if the process

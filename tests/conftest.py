@@ -1,4 +1,12 @@
 import os
+from pathlib import Path
+import sys
+
+# the helpers shared by the folders' tests (browser_support, notebook_claims, try_this, text_numbers,
+# explorer_classes) live here, in tests/: importable by name from every folder, in any import mode
+_HELPERS = str(Path(__file__).resolve().parent)
+if _HELPERS not in sys.path:
+    sys.path.insert(0, _HELPERS)
 
 # figures in tests render off screen; set before matplotlib is first imported
 os.environ.setdefault("MPLBACKEND", "Agg")
@@ -60,7 +68,7 @@ def workbook(tmp_path_factory):
 
 def _book_asked_for(config):
     """The book's tests run when asked for: ``-m`` naming ``book`` (``.ci/run``'s second step,
-    ``bash scripts/test.sh -m book``), ``tests/test_book.py`` named, or ``CRANE_BOOK_TESTS=1``."""
+    ``bash scripts/test.sh -m book``), ``tests/notebooks/test_book.py`` named, or ``CRANE_BOOK_TESTS=1``."""
     if os.environ.get("CRANE_BOOK_TESTS") == "1" or "book" in (config.option.markexpr or ""):
         return True
     return any("test_book" in str(arg) for arg in config.args)

@@ -1,6 +1,6 @@
 """Every number the notebooks' text quotes, with the computation that gives it.
 
-Read by ``tests/test_notebook_claims.py``. ``CLAIMS[nn]`` lists the numbers notebook ``nn`` quotes
+Read by ``tests/notebooks/test_notebook_claims.py``. ``CLAIMS[nn]`` lists the numbers notebook ``nn`` quotes
 in its markdown (readouts quoted in prose, the answers of "Try this", the summaries): each is a
 snippet of the cell's text that holds the number as printed, and a function that recomputes it in
 the printed unit with the package, with Table 1 (``P``) and the slider rules
@@ -73,7 +73,7 @@ class Size:
     holds the word, ``compute()`` gives the number behind it and ``holds(number)`` says whether the word fits.
 
     A size word needs an entry here only when its sentence quotes no claimed number itself
-    (``tests/test_notebook_claims.py``, ``test_size_words_are_backed``).
+    (``tests/notebooks/test_notebook_claims.py``, ``test_size_words_are_backed``).
     """
 
     cell: str

@@ -1,11 +1,11 @@
 """The "Try this" questions of the notebooks, their hidden answers, and what a student sees above them.
 
-Used by ``tests/test_try_this.py`` (the markdown) and ``tests/test_notebooks.py`` (the printed outputs
-of an executed notebook). A question is a numbered item of the markdown cell with the heading
+Used by ``tests/notebooks/test_try_this.py`` (the markdown) and ``tests/notebooks/test_notebooks.py``
+(the printed outputs of an executed notebook). A question is a numbered item of the markdown cell with the heading
 "## Try this", followed by its answer in ``<details>`` … ``</details>``.
 
 An answer must not be visible before its question: no number of the answer (of the model's kind,
-see ``tests/test_notebook_claims.py``) that the question does not itself give may appear in the
+see ``tests/notebooks/test_notebook_claims.py``) that the question does not itself give may appear in the
 markdown above the question (hidden answers left out) or in the printed outputs of the code cells
 above it, unless ``REPEATS`` lists it for that question with the reason (the value the question
 starts from, a reference the answer compares with). Table 1's and the paper's values and the
@@ -16,7 +16,7 @@ import re
 from pathlib import Path
 
 import notebook_claims as registry
-from test_notebook_claims import number_tokens
+from text_numbers import number_tokens
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = {p.name[:2]: p for p in sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))}

@@ -17,7 +17,7 @@
   :mod:`crane.numerics.sweeps`.
 
 No plotting here; the explorers are in :mod:`crane.notebook.factor`, tested
-with these functions in ``tests/test_factor.py``. The standards'
+with these functions in ``tests/notebook/test_factor.py``. The standards'
 coefficients are secondary transcriptions of the standards
 (:mod:`crane.analysis.standards`), not the standard texts.
 """

@@ -9,7 +9,7 @@ A release of Matplotlib may rename or change any of them. Then the function rais
 :class:`Changed` (never AttributeError or a wrong value in silence), and the scene draws that
 artist with Matplotlib itself, as a picture in its place, and names it under the figure (see
 :func:`crane.figures.scene.figure_scene`): the student still sees the whole figure.
-``tests/test_mpl_private.py`` checks every function against a figure whose answer is known, so
+``tests/figures/test_mpl_private.py`` checks every function against a figure whose answer is known, so
 a release that changes one fails the suite (``bash scripts/test.sh --latest`` runs it with the
 newest Matplotlib the ranges allow) before it reaches a student.
 

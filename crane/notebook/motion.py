@@ -20,7 +20,7 @@
 What the explorers compute lives below: the stability limit in
 :mod:`crane.numerics.rk4_stability`, the RK4 comparison, the stress
 calibration and the floor under a lowering load in :mod:`crane.analysis.motion`
-(tested in ``tests/test_motion.py``), the drum-stop estimate in
+(tested in ``tests/notebook/test_motion.py``), the drum-stop estimate in
 :mod:`crane.physics.model`. Each explorer builds its figure once; a slider
 change re-solves (exact solver, about 1-2 ms) and moves the artists with
 ``set_data``.

@@ -1,6 +1,6 @@
 r"""Sweeps of the girder as a beam: ψ of the deflection and of the moment over a/L × T, fast.
 
-The paper's kinematics give the beam the girder identity (``tests/test_beam.py`` checks it on the
+The paper's kinematics give the beam the girder identity (``tests/physics/test_beam.py`` checks it on the
 solver's runs): adding the q3 line to the girder's lines leaves the girder driven by the drive force
 alone,
 

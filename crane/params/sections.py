@@ -3,7 +3,7 @@ r"""Girder cross-sections: rolled I-sections (IPE, HEA, HEB) and welded box gird
 The rolled sections are computed from their standard dimensions (``data/sections.csv``:
 depth h, flange width b, web thickness t_w, flange thickness t_f, root radius r, in mm,
 as in Euronorm 19-57 for IPE and Euronorm 53-62 for HEA/HEB), not copied from a
-handbook; ``tests/test_crane_file.py`` checks the results against the handbook values
+handbook; ``tests/analysis/test_crane_file.py`` checks the results against the handbook values
 (A, I_y, W_y, mass per metre) of a few sizes. A welded box is computed from its plates.
 
 Every value is SI inside (m, m², m⁴, m³, kg/m); :class:`Section` keeps the source

@@ -1,4 +1,4 @@
-# Checks of notebook 04, run in its kernel after the notebook (tests/test_notebooks.py).
+# Checks of notebook 04, run in its kernel after the notebook (tests/notebooks/test_notebooks.py).
 import re as _re
 
 import numpy as _np

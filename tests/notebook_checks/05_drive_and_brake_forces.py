@@ -1,4 +1,4 @@
-# Checks of notebook 05, run in its kernel after the notebook (tests/test_notebooks.py).
+# Checks of notebook 05, run in its kernel after the notebook (tests/notebooks/test_notebooks.py).
 import json as _json
 import re as _re
 

@@ -1,4 +1,4 @@
-# In-kernel checks of notebook 10, appended to it by tests/test_notebooks.py.
+# In-kernel checks of notebook 10, appended to it by tests/notebooks/test_notebooks.py.
 import math as _math
 import os as _os
 from pathlib import Path as _Path

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-PACKAGE = Path(__file__).resolve().parents[1] / "crane"
+PACKAGE = Path(__file__).resolve().parents[2] / "crane"
 LAYERS = ("params", "physics", "numerics", "analysis", "figures", "notebook", "cli")
 #: Third-party modules each layer may use (matplotlib only from figures up, ipywidgets from notebook up).
 ALLOWED_EXTERNAL = {

@@ -18,7 +18,7 @@ from crane.notebook.chosen_crane import CRANE_LINE, CRANE_NOTEBOOKS, SOURCE, cra
 from crane.params.crane_file import preset_path
 from crane.params.errors import CraneInputError
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _digest(folder):

@@ -220,7 +220,7 @@ def test_no_slider_is_written_out_beside_the_registry():
     import re
     from pathlib import Path
 
-    package = Path(__file__).resolve().parent.parent / "crane"
+    package = Path(__file__).resolve().parents[2] / "crane"
     written = [f"{path.relative_to(package.parent)}:{k}" for path in sorted(package.rglob("*.py"))
                if path.name != "sliders.py"
                for k, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)

@@ -15,9 +15,9 @@ from nbclient import NotebookClient
 
 import try_this
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
-CHECKS = Path(__file__).resolve().parent / "notebook_checks"
+CHECKS = Path(__file__).resolve().parents[1] / "notebook_checks"
 TIME_BOUND_S = 120  # per notebook, on the 2-core CI machine
 
 pytestmark = pytest.mark.notebooks

@@ -2,7 +2,7 @@
 
 * A number of a hidden answer that its question does not give must not be shown in the markdown
   above the question (``tests/try_this.py`` explains the rule; the printed outputs are checked in
-  ``tests/test_notebooks.py`` after each notebook has run).
+  ``tests/notebooks/test_notebooks.py`` after each notebook has run).
 * Each learning objective at the top of a notebook names the questions that check it,
   "(Try this 2, 3)", and those questions exist.
 

@@ -7,7 +7,7 @@ stand-in for the widget's model: what it does with what the kernel cannot transl
   figure, not lost in silence; the rest is painted;
 - zoom, pan and home: the buttons choose the mode, a rectangle dragged with the mouse sends the
   zoom of the axes under it in the scene's pixels, a drag in pan mode the distance, a double-click
-  home (the kernel's side: tests/test_figure_view.py).
+  home (the kernel's side: tests/notebook/test_figure_view.py).
 """
 import base64
 from contextlib import contextmanager

@@ -10,12 +10,12 @@ venv, works from a folder that knows nothing of the repository.
 4. From a temporary folder, with the repository on neither sys.path nor PYTHONPATH:
    ``python -m crane simulate lifting --json`` gives Table 1's girder factor,
    ``python -m crane params`` runs, and solving imports neither matplotlib nor ipywidgets.
-5. One notebook of notebooks/ runs in that venv's kernel as tests/test_notebooks.py runs
+5. One notebook of notebooks/ runs in that venv's kernel as tests/notebooks/test_notebooks.py runs
    them (CRANE_TESTING=1, the ipympl backend, its notebook check appended, no error and
    nothing on stderr).
 
 Slow (a venv with JupyterLab: about a minute with a warm pip cache); marked ``install``:
-``pytest -m install tests/test_install.py``, or ``-m "not install"`` to leave it out.
+``pytest -m install tests/project/test_install.py``, or ``-m "not install"`` to leave it out.
 """
 import email.parser
 import json
@@ -36,10 +36,10 @@ except ImportError:  # pip's own copy
     from pip._vendor.packaging.requirements import Requirement
     from pip._vendor.packaging.utils import canonicalize_name
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 CONSTRAINTS = ROOT / "constraints.txt"
 REQUIREMENTS = ROOT / "requirements.txt"
-CHECKS = Path(__file__).resolve().parent / "notebook_checks"
+CHECKS = Path(__file__).resolve().parents[1] / "notebook_checks"
 
 SUBPACKAGES = ("params", "physics", "numerics", "analysis", "figures", "notebook", "cli")
 DATA_FILES = ("crane/data/table1.csv", "crane/data/standards.csv")
@@ -48,7 +48,7 @@ NOTEBOOK = "02_stiffness.ipynb"  # one of the quickest, and it has a notebook ch
 BUILD_TIMEOUT_S = 600
 INSTALL_TIMEOUT_S = 1800   # a cold pip cache downloads JupyterLab and its tree
 RUN_TIMEOUT_S = 300
-CELL_TIMEOUT_S = 120       # as tests/test_notebooks.py
+CELL_TIMEOUT_S = 120       # as tests/notebooks/test_notebooks.py
 
 #: What a clone does not have: left out of the copy the wheel is built from.
 NOT_IN_A_CLONE = shutil.ignore_patterns(
@@ -271,7 +271,7 @@ def test_solving_imports_neither_matplotlib_nor_ipywidgets(venv):
     assert out == ["False", "False"], f"imported (matplotlib, ipywidgets): {out}"
 
 
-#: Runs in the venv: executes a notebook as tests/test_notebooks.py does and prints a JSON report.
+#: Runs in the venv: executes a notebook as tests/notebooks/test_notebooks.py does and prints a JSON report.
 NOTEBOOK_DRIVER = r'''
 import json, re, sys
 from pathlib import Path

@@ -14,7 +14,7 @@ import pytest
 from crane.notebook.widgets import slider_range
 from crane.params.parameters import CraneParameters
 from crane.physics.decay import decrement_from_damping_ratio
-from test_figure_view import explorers
+from explorer_classes import explorers
 
 STEERED = [c for c in explorers() if c.__name__ != "FactorBars"]  # FactorBars has nothing to steer
 

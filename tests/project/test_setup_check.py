@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 spec = importlib.util.spec_from_file_location("check_env", ROOT / "scripts" / "check_env.py")
 check_env = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(check_env)

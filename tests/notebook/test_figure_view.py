@@ -11,7 +11,7 @@ hold the scene against matplotlib itself, computed another way:
 - every explorer of notebooks 01-08 translates completely (nothing skipped);
 - mathtext becomes runs (subscripts, Greek, accents).
 
-The browser side is tested in ``tests/test_browser_drag.py``.
+The browser side is tested in ``tests/browser/test_browser_drag.py``.
 """
 import numpy as np
 import pytest
@@ -19,20 +19,11 @@ import pytest
 from crane.figures.mathtext import ACCENT, ITALIC, SUB, SUP, text_runs
 from crane.figures.plotting import live_figure
 from crane.figures.scene import figure_scene
+from explorer_classes import explorers
 
 
 def floats(item):
     return np.frombuffer(item["xy"], dtype="<f4").reshape(-1, 2)
-
-
-def explorers():
-    from crane.notebook.factor import FactorBars, MapExplorer, SpeedExplorer
-    from crane.notebook.forces import DampingExplorer, ForcesExplorer, GirderIdentityExplorer
-    from crane.notebook.motion import BrakingExplorer, LiftingExplorer, RK4Explorer
-    from crane.notebook.structure import MassReductionExplorer, StiffnessExplorer
-
-    return [MassReductionExplorer, StiffnessExplorer, DampingExplorer, GirderIdentityExplorer, ForcesExplorer,
-            LiftingExplorer, RK4Explorer, BrakingExplorer, FactorBars, SpeedExplorer, MapExplorer]
 
 
 @pytest.fixture(scope="module")

@@ -18,7 +18,7 @@ from crane.cli import main as cli
 from crane.params import files
 from crane.params.errors import CraneInputError
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "MPLBACKEND": "Agg", "PYTHONPATH": str(ROOT)}
 
 
