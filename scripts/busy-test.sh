@@ -34,7 +34,7 @@ for _ in 1 2; do
   "$VENV/bin/python" -c 'while True: pass' &
   loads+=($!)
 done
-echo "busy-test: $RUNS run(s) of the browser tests beside 2 CPU-bound processes (pids ${loads[*]}) on $(nproc) cores" | tee "$SUMMARY"
+echo "busy-test: $RUNS run(s) of the browser tests beside 2 CPU-bound processes (pids ${loads[*]}) on $(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc) cores" | tee "$SUMMARY"
 
 passed=0
 for run in $(seq 1 "$RUNS"); do
