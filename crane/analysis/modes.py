@@ -2,7 +2,6 @@
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import eigh
 
 
 @dataclass(frozen=True)
@@ -40,13 +39,48 @@ def natural_frequencies(model):
     >>> m.frequencies_hz.round(2).tolist()
     [0.0, 8.19, 25.27]
     """
-    M, K = model.mass_matrix, model.stiffness_matrix
-    omega2, shapes = eigh(K, M)
-    # the rigid-body eigenvalue is zero up to round-off (of either sign)
-    omega2 = np.where(np.abs(omega2) < 1e-9 * np.max(np.abs(omega2)), 0.0, omega2)
-    order = np.argsort(omega2)
-    omega2, shapes = omega2[order], shapes[:, order]
-    signs = np.sign(shapes[np.argmax(np.abs(shapes), axis=0), np.arange(shapes.shape[1])])
-    shapes = shapes * signs
+    return natural_frequencies_of(model.mass_matrix, model.stiffness_matrix)
+
+
+#: Where an eigenvalue ω² counts as the rigid-body mode's zero [-], relative to the largest
+#: |ω²| of its problem: round-off leaves it at about 1e-16 of that, of either sign.
+RIGID_TOLERANCE = 1e-9
+
+
+def natural_frequencies_of(M, K):
+    r"""K φ = ω² M φ for one or a stack of symmetric problems, M positive definite.
+
+    With the Cholesky factor M = L Lᵀ the problem is the ordinary symmetric one
+    (L⁻¹ K L⁻ᵀ) y = ω² y with φ = L⁻ᵀ y, solved by numpy for a whole stack at once (a
+    slider of notebook 02 asks for 72 of them per step). Eigenvalues within
+    :data:`RIGID_TOLERANCE` of zero, relative to the problem's largest, are the drum's rigid-body
+    mode: ω = 0.
+
+    Parameters
+    ----------
+    M, K : ndarray, shape (..., n, n)
+        Mass [kg] and stiffness [N/m] matrices; they broadcast against each other.
+
+    Returns
+    -------
+    Modes
+        As :func:`natural_frequencies`, each field with the stack's leading shape: ``frequencies_hz``
+        and ``angular`` (..., n), ``shapes`` (..., n, n) with φᵀ M φ = I, each column's largest
+        entry positive.
+
+    Examples
+    --------
+    >>> M, K = np.diag([2.0, 1.0]), np.array([[[8.0, 0.0], [0.0, 0.0]], [[2.0, 0.0], [0.0, 9.0]]])
+    >>> natural_frequencies_of(M, K).angular.round(12).tolist()
+    [[0.0, 2.0], [1.0, 3.0]]
+    """
+    M, K = np.broadcast_arrays(np.asarray(M, dtype=float), np.asarray(K, dtype=float))
+    L_inv = np.linalg.inv(np.linalg.cholesky(M))
+    A = L_inv @ K @ np.swapaxes(L_inv, -1, -2)
+    omega2, y = np.linalg.eigh(0.5 * (A + np.swapaxes(A, -1, -2)))  # ascending
+    shapes = np.swapaxes(L_inv, -1, -2) @ y
+    omega2 = np.where(np.abs(omega2) < RIGID_TOLERANCE * np.abs(omega2).max(axis=-1, keepdims=True), 0.0, omega2)
+    largest = np.take_along_axis(shapes, np.abs(shapes).argmax(axis=-2)[..., None, :], axis=-2)
+    shapes = shapes * np.sign(largest)
     omega = np.sqrt(np.clip(omega2, 0.0, None))
     return Modes(frequencies_hz=omega / (2 * np.pi), shapes=shapes, angular=omega)

@@ -21,11 +21,11 @@ l = 1.5 m and the paper's d = 4 mm through eq. (3).
 """
 import numpy as np
 
-from crane.analysis.modes import natural_frequencies
+from crane.analysis.modes import natural_frequencies, natural_frequencies_of
 from crane.params.errors import CraneInputError
 from crane.params.parameters import CraneParameters
 from crane.physics import formulas
-from crane.physics.model import CraneModel
+from crane.physics.model import CraneModel, system_matrices
 
 #: Young's modulus of the girder's steel [Pa] (assumed; the paper gives EI only as a symbol).
 E_STEEL = 210e9
@@ -293,19 +293,35 @@ def mode_frequencies(params, case="lifting", variant="paper"):
     """
     model = CraneModel(params, case, variant)
     modes = natural_frequencies(model)
-    freqs, shapes = modes.frequencies_hz, modes.shapes
-    rigid = int(np.argmin(freqs))
-    others = [k for k in range(3) if k != rigid]
+    order = _mode_order(model, modes.frequencies_hz, modes.shapes)
+    out = {}
+    for name, k in zip(MODE_NAMES, order):
+        phi = modes.shapes[:, k]
+        out[name] = (float(modes.frequencies_hz[k]), phi / phi[np.argmax(np.abs(phi))])
+    return out
+
+
+def _mode_order(model, freqs, shapes):
+    """The columns (rigid, rope, girder) of one or a stack of three-mode solutions of ``model``'s
+    case: rigid is the lowest frequency, girder the other mode with the larger share of its
+    kinetic energy in m1 (mass velocities v = A_kin φ), rope the third. Shape (3, ...)."""
+    rigid = np.argmin(freqs, axis=-1)
     v = model.kinematics @ shapes
     energy = model.masses[:, None] * v**2
-    share_m1 = energy[0] / energy.sum(axis=0)
-    girder = max(others, key=lambda k: share_m1[k])
-    rope = [k for k in others if k != girder][0]
-    out = {}
-    for name, k in zip(MODE_NAMES, (rigid, rope, girder)):
-        phi = shapes[:, k]
-        out[name] = (float(freqs[k]), phi / phi[np.argmax(np.abs(phi))])
-    return out
+    share_m1 = energy[..., 0, :] / energy.sum(axis=-2)
+    share_m1 = np.where(np.arange(3) == rigid[..., None], -np.inf, share_m1)
+    girder = np.argmax(share_m1, axis=-1)
+    return np.stack([rigid, 3 - rigid - girder, girder])
+
+
+class _RopeVaried:
+    """``params`` with c_ue an array: :func:`crane.physics.model.system_matrices` broadcasts it."""
+
+    def __init__(self, params, c_ue):
+        self._params, self.c_ue = params, c_ue
+
+    def __getattr__(self, name):
+        return getattr(self._params, name)
 
 
 def frequencies_vs_rope_length(params, lengths, case="lifting", variant="paper", E_u_A_u=None):
@@ -322,12 +338,17 @@ def frequencies_vs_rope_length(params, lengths, case="lifting", variant="paper",
     """
     import pandas as pd
 
+    lengths = np.asarray(lengths, dtype=float)
     EA = params.c_ue * params.l if E_u_A_u is None else E_u_A_u
-    rows = []
-    for l in np.asarray(lengths, dtype=float):
-        # only the stiffness matters here; l itself is not checked against H
-        modes = mode_frequencies(params.with_values(c_ue=EA / l), case, variant)
-        rows.append([modes[name][0] for name in MODE_NAMES])
-    return pd.DataFrame(rows, columns=[f"{n}_Hz" for n in MODE_NAMES],
-                        index=pd.Index(np.asarray(lengths, dtype=float), name="rope_length_m"))
+    c_ue = EA / lengths
+    # the stiffest and the softest rope checked as any c_ue is (l itself is not checked against H)
+    model = CraneModel(params.with_values(c_ue=float(c_ue.max())), case, variant)
+    params.with_values(c_ue=float(c_ue.min()))
+    # one stack of eigenproblems: only K changes with the rope's length
+    M, _, K, _ = system_matrices(_RopeVaried(params, c_ue), case, variant)
+    modes = natural_frequencies_of(M, K)
+    order = _mode_order(model, modes.frequencies_hz, modes.shapes)
+    freqs = np.take_along_axis(modes.frequencies_hz, order.T, axis=-1)
+    return pd.DataFrame(freqs, columns=[f"{n}_Hz" for n in MODE_NAMES],
+                        index=pd.Index(lengths, name="rope_length_m"))
 

@@ -34,10 +34,18 @@ Examples
 """
 import numpy as np
 
+from crane.figures.plotting import place_legend
 from crane.params.units import KN, MM
 
 #: Where exact agreement of notebook 04's two q1 is drawn on the log scale [mm].
 IDENTITY_FLOOR_MM = 1e-16
+#: Where each panel's legend may go, most likely first: :func:`place_legend` picks the emptiest
+#: at each update (Matplotlib's "best" costs a third of an update, searching 3001-point curves).
+DECAY_LEGEND_CORNERS = (("upper center", "upper right", "upper left"), ("upper right", "lower left", "lower right"))
+IDENTITY_LEGEND_CORNERS = (("upper right", "lower right", "upper left"),
+                           ("center left", "lower left", "upper right", "lower right"))
+FORCES_LEGEND_CORNERS = (("upper right", "upper left", "lower right"), ("upper right", "upper left", "lower right"),
+                         ("lower right", "upper right", "upper left"), ("upper right", "lower left", "upper left"))
 
 
 class DecayFigure:
@@ -78,7 +86,7 @@ def draw_decay(fig, x0, t_end):
     ax.axhline(0.0, color="0.7", lw=0.8)
     ax.set_ylabel("Deflection from rest $x$ [mm]")
     ax.set_ylim(-1.1 * x0_mm, 1.5 * x0_mm)
-    ax.legend(loc="best", fontsize=9, ncols=3)
+    ax.legend(loc=DECAY_LEGEND_CORNERS[0][0], fontsize=9, ncols=3)
     ax.set_title("Free decay of the girder released from $x_0$", fontsize=11)
     (h.lines["log_decay"],) = ax_log.semilogy([], [], color="C0", lw=1.2, label="$|x(t)|$")
     (h.lines["log_fit"],) = ax_log.semilogy([], [], color="C3", ls="--", lw=1.2,
@@ -87,7 +95,7 @@ def draw_decay(fig, x0, t_end):
     ax_log.set_xlim(0.0, t_end)
     ax_log.set_xlabel("Time $t$ [s]")
     ax_log.set_ylabel("$|x|$ [mm] (log scale)")
-    ax_log.legend(loc="best", fontsize=9)
+    ax_log.legend(loc=DECAY_LEGEND_CORNERS[1][0], fontsize=9)
     for a in (ax, ax_log):
         a.grid(True, alpha=0.3)
     h.axes = (ax, ax_log)
@@ -122,6 +130,8 @@ def show_decay(h, t, x, envelope, measurement, x0, zeta, f_n):
     h.axes[1].set_ylim(min(1e-7 * x0_mm, 0.2 * float(meas.x_peaks.min()) * MM), 2.0 * x0_mm)
     h.axes[0].set_title(f"Free decay of the girder released from $x_0$ = {x0_mm:.3f} mm "
                         f"(ζ = {zeta:.3f}, $f_n$ = {f_n:.1f} Hz)", fontsize=11)
+    for a, corners in zip(h.axes, DECAY_LEGEND_CORNERS):
+        place_legend(a, corners)
 
 
 class IdentityFigure:
@@ -159,7 +169,7 @@ def draw_identity(fig, q1_static, t_end):
     (h.lines["rope"],) = ax.plot([], [], color="C1", lw=1.6, label="rope-loaded variant (extension)")
     ax.axhline(q1_static * MM, color="0.5", ls=":", lw=1, label="static $q_{1st}$")
     ax.set_ylabel("Girder deflection $q_1$ [mm]")
-    ax.legend(loc="best", fontsize=9)
+    ax.legend(loc=IDENTITY_LEGEND_CORNERS[0][0], fontsize=9)
     ax.set_title("Lifting: girder deflection", fontsize=11)
     (h.lines["diff_paper"],) = ax_d.semilogy([], [], color="C0", lw=1.4, label="paper's model")
     (h.lines["diff_rope"],) = ax_d.semilogy([], [], color="C1", lw=1.4, label="rope-loaded variant")
@@ -167,7 +177,7 @@ def draw_identity(fig, q1_static, t_end):
     ax_d.set_xlim(0.0, t_end)
     ax_d.set_xlabel("Time $t$ [s]")
     ax_d.set_ylabel(r"$|q_{1,\mathrm{model}} - q_{1,\mathrm{girder}}|$ [mm]")
-    ax_d.legend(loc="best", fontsize=9)
+    ax_d.legend(loc=IDENTITY_LEGEND_CORNERS[1][0], fontsize=9)
     for a in (ax, ax_d):
         a.grid(True, alpha=0.3)
     h.axes = (ax, ax_d)
@@ -189,6 +199,8 @@ def show_identity(h, paper, rope):
     lo, hi = float(ys.min()), float(ys.max())
     pad = 0.08 * (hi - lo)
     h.axes[0].set_ylim(lo - pad, hi + 2.5 * pad)
+    for a, corners in zip(h.axes, IDENTITY_LEGEND_CORNERS):
+        place_legend(a, corners)
 
 
 class ForcesFigure:
@@ -248,9 +260,9 @@ def draw_forces(fig, params):
     for a in (vf, vb):
         a.set_ylabel(r"Drum speed $\dot q_3$ [m/s]")
         a.set_xlabel("Time $t$ [s]")
-    for a in axes.flat:
+    for a, corners in zip(axes.flat, FORCES_LEGEND_CORNERS):
         a.grid(True, alpha=0.3)
-        a.legend(loc="best", fontsize=8.5)
+        a.legend(loc=corners[0], fontsize=8.5)
     h.axes = axes
     return h
 
@@ -305,3 +317,5 @@ def show_forces(h, params, lifting, braking, *, F_p, F_p_needed, F_din_needed, F
     top_l = max(lift.x[5].max(), v, v_T)
     vf.set_ylim(-0.05 * top_l, 1.45 * top_l)
     vb.set_ylim(-0.05 * v, 1.45 * v)
+    for a, corners in zip(h.axes.flat, FORCES_LEGEND_CORNERS):
+        place_legend(a, corners)

@@ -262,3 +262,80 @@ def freeze_layout(fig):
     lecture_text(fig)
     fig.draw_without_rendering()
     fig.set_layout_engine("none")
+
+
+#: The corners :func:`place_legend` chooses from, and their boxes' anchors in axes fraction.
+_CORNERS = {"upper right": (1.0, 1.0), "upper left": (0.0, 1.0), "lower right": (1.0, 0.0),
+            "lower left": (0.0, 0.0), "upper center": (0.5, 1.0), "lower center": (0.5, 0.0),
+            "center left": (0.0, 0.5), "center right": (1.0, 0.5)}
+
+
+def _is_guide(line, xy):
+    """An unlabelled straight line without markers (t = T, a zero line): a legend may lie on it."""
+    if not line.get_label().startswith("_") or line.get_marker() not in (None, "None", "none", " ", ""):
+        return False
+    return bool(np.ptp(xy[:, 0]) == 0 or np.ptp(xy[:, 1]) == 0)
+
+
+def _points_in_axes(ax, step=0.01):
+    """Every line of ``ax`` in axes fraction, with points inserted so that no two neighbours are
+    more than ``step`` apart (a two-point guide crosses a box without a vertex in it)."""
+    to_axes = ax.transAxes.inverted()
+    parts = []
+    for line in ax.get_lines():
+        xy = line.get_xydata()
+        if not line.get_visible() or not len(xy) or _is_guide(line, xy):
+            continue
+        f = to_axes.transform(line.get_transform().transform(np.asarray(xy, dtype=float)))
+        f = f[np.isfinite(f).all(axis=1)]
+        if len(f) > 1:
+            d = np.diff(f, axis=0)
+            n = np.maximum(1, np.ceil(np.hypot(d[:, 0], d[:, 1]) / step)).astype(int)
+            if n.max() > 1:
+                seg = np.repeat(np.arange(len(d)), n)
+                frac = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)) / np.repeat(n, n)
+                f = np.vstack([f[seg] + d[seg] * frac[:, None], f[-1:]])
+        parts.append(f)
+    return np.vstack(parts) if parts else np.empty((0, 2))
+
+
+def place_legend(ax, corners, size=None, pad=0.02):
+    """Move ``ax``'s legend to the one of ``corners`` whose box covers the fewest points of its
+    labelled lines (the first on a tie), and return that corner.
+
+    What Matplotlib's ``loc="best"`` does, but among a few corners and with numpy: "best" walks
+    every segment of every curve at every draw, a third of a live figure's update where the
+    curves have thousands of points. Markers count as data; unlabelled straight guides do not. ``size`` is the legend's (width, height) in axes fraction;
+    by default it is measured once and kept on the legend (its texts do not change).
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().subplots()
+    >>> _ = ax.plot([0, 1], [0, 1], label="rising")
+    >>> _ = ax.legend()
+    >>> place_legend(ax, ("upper right", "lower right"))
+    'lower right'
+    """
+    legend = ax.get_legend()
+    if size is None:
+        key = (tuple(ax.bbox.size), legend.get_texts()[0].get_fontsize() if legend.get_texts() else None)
+        kept = getattr(legend, "_crane_size", None)
+        if kept is None or kept[0] != key:
+            legend.set_loc(corners[0])
+            box = legend.get_window_extent()  # Matplotlib finds the figure's renderer
+            kept = legend._crane_size = (key, (box.width / ax.bbox.width, box.height / ax.bbox.height))
+        size = kept[1]
+    w, h = size[0] + pad, size[1] + pad
+    pts = _points_in_axes(ax)
+
+    def covered(corner):
+        ax_, ay_ = _CORNERS[corner]
+        x0 = ax_ - w if ax_ == 1.0 else (0.5 - w / 2 if ax_ == 0.5 else 0.0)
+        y0 = ay_ - h if ay_ == 1.0 else (0.5 - h / 2 if ay_ == 0.5 else 0.0)
+        inside = (pts[:, 0] >= x0) & (pts[:, 0] <= x0 + w) & (pts[:, 1] >= y0) & (pts[:, 1] <= y0 + h)
+        return int(inside.sum())
+
+    best = min(corners, key=lambda c: (covered(c), corners.index(c)))
+    legend.set_loc(best)
+    return best

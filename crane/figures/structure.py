@@ -18,11 +18,14 @@ from matplotlib.lines import Line2D
 import numpy as np
 
 from crane.analysis.structure import MODE_NAMES, frequency_matching_factor, girder_frequency, shape_functions
+from crane.figures.plotting import place_legend
 from crane.params.units import MM
 from crane.physics import formulas
 
 #: Colours of the coordinates q1, q2, q3 (girder, load, mechanism) in the mode pictures.
 COORD_COLORS = ("#2c5d9e", "#d08a2e", "#4e9a4e")
+#: Where the frequency panel's legend may go, most likely first (:func:`place_legend`).
+STIFFNESS_LEGEND_CORNERS = ("upper left", "upper right", "upper center")
 MODE_COLORS = {"rigid": "0.45", "rope": "#d08a2e", "girder": "#2c5d9e"}
 MODE_TITLES = {"rigid": "drum rigid-body mode", "rope": "rope mode (load vs. $m_3$)", "girder": "girder mode"}
 #: The same, broken where a mode panel's title would run into its neighbour's.
@@ -112,7 +115,7 @@ def draw_stiffness(fig, lengths, rope_length):
     h.ax_f.grid(alpha=0.3)
     handles = [h.lines[n] for n in ("girder", "rope", "rigid")]
     handles.append(Line2D([], [], color="0.3", lw=1.3, ls="--", label="rope-loaded extension"))
-    h.ax_f.legend(handles=handles, fontsize=8.5, loc="best")
+    h.ax_f.legend(handles=handles, fontsize=8.5, loc=STIFFNESS_LEGEND_CORNERS[0])
     h.bars = {}
     for ax, name in zip(h.ax_modes, MODE_NAMES):
         h.bars[name] = ax.bar([0, 1, 2], [0.0, 0.0, 0.0], color=COORD_COLORS, width=0.6)
@@ -155,6 +158,7 @@ def show_stiffness(h, table, modes, rope_length, title, extension=None):
     h.ax_f.set_title(title, fontsize=9.5, pad=9)
     top = max(float(table.to_numpy().max()), float(extension.to_numpy().max()) if show_ext else 0.0)
     h.ax_f.set_ylim(-0.03 * top, 1.6 * top)  # the top band is the legend's
+    place_legend(h.ax_f, STIFFNESS_LEGEND_CORNERS)
     for ax, name in zip(h.ax_modes, MODE_NAMES):
         f, phi = modes[name]
         for bar, value in zip(h.bars[name], phi):
