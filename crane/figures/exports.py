@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 import re
 
-from crane.params.errors import CraneInputError, DataFileError
+from crane.params.errors import CraneInputError, DataFileError, check_choice
 from crane.params.files import check_regular_file, decode_text, target_path, write_new, write_unique
 from crane.params.parameters import BEAM_FIELDS, FIELDS, RANGES
 
@@ -275,9 +275,8 @@ def figure_metadata(fmt, title, parameters):
         return {"Title": title, "Description": text, "Software": "crane-dynamics"}
     if fmt == "pdf":
         return {"Title": title, "Subject": text, "Creator": "crane-dynamics"}
-    if fmt == "svg":
-        return {"Title": title, "Description": text, "Creator": "crane-dynamics"}
-    raise CraneInputError(f"unknown figure format {fmt!r}; valid: {', '.join(FIGURE_FORMATS)}")
+    check_choice("figure format", fmt, FIGURE_FORMATS)
+    return {"Title": title, "Description": text, "Creator": "crane-dynamics"}  # svg
 
 
 def export_figure(fig, folder, stem, parameters, formats=("png", "pdf", "svg"), frame=None, title=None):
@@ -314,8 +313,7 @@ def export_figure(fig, folder, stem, parameters, formats=("png", "pdf", "svg"), 
                               "choose another folder (CRANE_EXPORT_DIR)") from None
     title = title or stem
     for fmt in formats:
-        if fmt not in FIGURE_FORMATS:
-            raise CraneInputError(f"unknown figure format {fmt!r}; valid: {', '.join(FIGURE_FORMATS)}")
+        check_choice("figure format", fmt, FIGURE_FORMATS)
     written = []
     for fmt in formats:
         def save(handle, fmt=fmt):

@@ -32,7 +32,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle
 
 from crane.figures.plotting import freeze_layout, screen_figure
-from crane.params.errors import CraneInputError, check_positive
+from crane.params.errors import check_choice, check_positive
 from crane.params.units import KN, MM
 
 # colours: one per body, forces red, coordinates dark blue
@@ -358,8 +358,7 @@ class ThreeMassDrawing:
     """
 
     def __init__(self, ax, case="lifting", params=None, annotate=True, ghosts=False):
-        if case not in GAP:
-            raise CraneInputError(f"unknown case {case!r}; valid: lifting, braking")
+        check_choice("case", case, tuple(GAP))
         self.ax, self.case, self.params = ax, case, params
         self.up = 1.0 if case == "lifting" else -1.0   # direction of +q3 for m3
         p = params

@@ -44,7 +44,7 @@ try:  # Python 3.11+
 except ModuleNotFoundError:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
-from crane.params.errors import CraneInputError
+from crane.params.errors import CraneInputError, check_choice
 from crane.params.sections import STEEL_DENSITY, box_section, rolled_section
 from crane.params.table1 import DATA_DIR
 
@@ -332,8 +332,7 @@ def preset_names():
 def preset_path(name):
     """Path of a preset's crane file (not for ``table1``, which has none)."""
     names = preset_names()
-    if name not in names or name == TABLE1_PRESET:
-        raise CraneInputError(f"unknown preset {name!r}; valid: {', '.join(names)}")
+    check_choice("preset", name, tuple(n for n in names if n != TABLE1_PRESET))  # table1 has no file
     return Path(PRESETS_DIR) / f"{name}.toml"
 
 

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from crane.params.errors import CraneInputError, DataFileError, check_array, check_positive, range_message
+from crane.params.errors import CraneInputError, DataFileError, check_array, check_choice, check_positive, range_message
 from crane.params.sliders import SLIDER_REGISTRY, VARIED_SLIDERS, Slider, nice_step  # noqa: F401 (importers use Slider, nice_step)
 from crane.params.table1 import SI_UNITS, TABLE1_CSV, load_table1
 
@@ -220,9 +220,8 @@ def vary(params, **sliders):
     >>> vary(p, T=[0.75, 1.5])["F_din"].round(6).tolist()
     [2000.0, 1000.0]
     """
-    unknown = [k for k in sliders if k not in SLIDERS]
-    if unknown:
-        raise CraneInputError(f"unknown slider {unknown[0]!r}; valid: {', '.join(SLIDERS)}")
+    for name in sliders:
+        check_choice("slider", name, tuple(SLIDERS))
     arrays = {name: check_array(f"{name} ({FIELDS[SLIDERS[name].field][0]})", value, SLIDERS[name].unit)
               for name, value in sliders.items()}
     shape = np.broadcast_shapes(*(np.shape(a) for a in arrays.values())) if arrays else ()
@@ -359,11 +358,9 @@ class CraneParameters:
     # -- derived quantities ---------------------------------------------------
     def m3(self, case):
         """Mechanism mass m3 [kg] of the case, ``"lifting"`` or ``"braking"``."""
-        if case in ("lifting", "liftoff"):
-            return self.m3_lifting
-        if case == "braking":
+        if check_choice("case", case, ("lifting", "braking", "liftoff")) == "braking":
             return self.m3_braking
-        raise CraneInputError(f"unknown case {case!r}; valid: lifting, braking, liftoff")
+        return self.m3_lifting
 
     @property
     def Q(self):

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from crane.params.errors import CraneInputError, check_positive
+from crane.params.errors import CraneInputError, check_choice, check_positive
 from crane.physics.formulas import decrement_from_damping_ratio, girder_damping  # noqa: F401 (decrement: part of this module's API)
 from crane.physics.oscillator import Oscillator
 
@@ -195,12 +195,10 @@ def girder_response(params, t, case="lifting"):
         Girder deflection [m].
     """
     p = params
-    if case == "lifting":
+    if check_choice("case", case, ("lifting", "braking")) == "lifting":
         pieces = [(0.0, (p.Q + p.F_din, 0.0, -p.F_din / p.T**2)), (p.T, (p.Q,))]
-    elif case == "braking":
-        pieces = [(0.0, (p.F_k,))]
     else:
-        raise CraneInputError(f"unknown case {case!r}; valid: lifting, braking")
+        pieces = [(0.0, (p.F_k,))]
     return piecewise_response(t, p.m1, p.b1, p.c1, p.q1_static, 0.0, pieces)[0]
 
 

@@ -10,7 +10,7 @@ All arguments and results are SI; numpy arrays broadcast.
 """
 import numpy as np
 
-from crane.params.errors import CraneInputError
+from crane.params.errors import CraneInputError, check_choice
 from crane.params.errors import check_array as _pos
 
 
@@ -79,13 +79,11 @@ def mass_reduction_factor(shape="static", n=2001):
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 3:
         raise CraneInputError(f"n must be a whole number >= 3 (points of the integration), got {n!r}")
     xi = np.linspace(0.0, 1.0, n)
-    if shape == "static":
+    if check_choice("deflection shape", shape, ("static", "sine")) == "static":
         half = np.minimum(xi, 1.0 - xi)  # symmetric: use the left half's formula
         phi = (3.0 * half - 4.0 * half**3)  # w(x)/w(L/2) for a midspan point load
-    elif shape == "sine":
-        phi = np.sin(np.pi * xi)
     else:
-        raise CraneInputError(f"unknown deflection shape {shape!r}; valid: static, sine")
+        phi = np.sin(np.pi * xi)
     return float(simpson(phi**2, x=xi))
 
 
