@@ -8,7 +8,6 @@ value, the unit and what is allowed.
 """
 import argparse
 import json
-import math
 import os
 import sys
 from pathlib import Path
@@ -16,7 +15,7 @@ from pathlib import Path
 from crane.cli import assess as cli_assess
 from crane.cli import standards as cli_standards
 from crane.numerics.solvers import solve
-from crane.params.errors import CraneInputError, DataFileError
+from crane.params.errors import CraneInputError, DataFileError, check_positive
 from crane.params.files import target_path, write_new
 from crane.params.parameters import BEAM_FIELDS, FIELDS, CraneParameters
 from crane.physics.beam import STEEL_ZETA, TABLE1_SPAN, BeamGirder
@@ -41,18 +40,14 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
-def _number(name, unit, allowed="> 0", zero_ok=False):
-    """An argparse type: a finite float > 0 (or >= 0), with a message naming the unit."""
+def _number(name, unit, zero_ok=False):
+    """An argparse type: a finite float > 0 (or >= 0), checked and worded as every input is
+    (:func:`crane.params.errors.check_positive`)."""
     def convert(text):
         try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(
-                f"{name} must be a finite number {allowed} {unit}, got {text!r}") from None
-        if not math.isfinite(value) or value < 0 or (value == 0 and not zero_ok):
-            raise argparse.ArgumentTypeError(
-                f"{name} must be a finite number {allowed} {unit}, got {text} {unit}")
-        return value
+            return check_positive(name, text, unit, allow_zero=zero_ok)
+        except CraneInputError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
     return convert
 
 

@@ -10,19 +10,17 @@ import argparse
 import json
 
 from crane.analysis.standards import DRIVE_CLASSES, MAX_SPEED, dynamic_factors
+from crane.params.errors import CraneInputError, check_in_range
 
 
 def _speed(option):
-    """argparse type: a finite speed >= 0 m/s, the message naming the option."""
+    """argparse type: a finite speed between 0 and MAX_SPEED m/s, checked and worded as every
+    input is (:func:`crane.params.errors.check_in_range`)."""
     def convert(text):
         try:
-            value = float(text)
-        except ValueError:
-            value = float("nan")
-        if not 0 <= value <= MAX_SPEED:
-            raise argparse.ArgumentTypeError(
-                f"{option} must be a finite number between 0 and {MAX_SPEED:g} m/s, got {text!r}")
-        return value
+            return check_in_range(option, text, "m/s", 0.0, MAX_SPEED)
+        except CraneInputError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
     return convert
 
 

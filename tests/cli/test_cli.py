@@ -59,9 +59,9 @@ def test_params(capsys):
 
 
 @pytest.mark.parametrize("argv, expected", [
-    (["simulate", "lifting", "--T", "-1"], "--T must be a finite number > 0 s, got -1 s"),
+    (["simulate", "lifting", "--T", "-1"], "--T must be a finite number > 0 s, got -1.0 s"),
     (["simulate", "lifting", "--T", "nan"], "--T must be a finite number > 0 s"),
-    (["simulate", "lifting", "--load", "0"], "--load must be a finite number > 0 kg, got 0 kg"),
+    (["simulate", "lifting", "--load", "0"], "--load must be a finite number > 0 kg, got 0.0 kg"),
     (["simulate", "lifting", "--rope-length", "abc"], "--rope-length must be a finite number > 0 m, got 'abc'"),
     (["simulate", "lifting", "--rope-length", "3"], "must be <= H = 2.0 m"),
     (["simulate", "lifting", "--speed", "inf"], "--speed must be a finite number > 0 m/s"),
@@ -119,7 +119,7 @@ def test_standards_command(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["standards", "--speed", "-1"])
     assert exc.value.code == 2
-    assert "--speed must be a finite number between 0 and 5 m/s, got '-1'" in capsys.readouterr().err
+    assert "--speed must be a finite number between 0 and 5 m/s, got -1.0 m/s" in capsys.readouterr().err
 
 
 def test_the_benchmark_finds_the_notebooks(tmp_path):
