@@ -318,6 +318,8 @@ def place_legend(ax, corners, size=None, pad=0.02):
     'lower right'
     """
     legend = ax.get_legend()
+    if legend is None or not ax.bbox.width or not ax.bbox.height:
+        return None  # nothing to place, or axes not laid out yet
     if size is None:
         key = (tuple(ax.bbox.size), legend.get_texts()[0].get_fontsize() if legend.get_texts() else None)
         kept = getattr(legend, "_crane_size", None)

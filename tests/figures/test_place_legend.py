@@ -43,3 +43,12 @@ def test_a_two_point_line_across_a_corner_counts():
     ax.set_ylim(0.0, 1.0)
     ax.legend(fontsize=8)
     assert place_legend(ax, ("upper right", "lower right")) == "lower right"
+
+
+def test_axes_without_a_legend_or_a_size_are_left_alone():
+    ax = Figure(figsize=(6, 3)).subplots()
+    ax.plot([0.0, 1.0], [0.0, 1.0], label="a line")
+    assert place_legend(ax, ("upper right",)) is None  # no legend
+    ax.legend()
+    ax.set_position([0.1, 0.1, 0.0, 0.0])
+    assert place_legend(ax, ("upper right",)) is None  # no size
