@@ -305,8 +305,11 @@ def place_legend(ax, corners, size=None, pad=0.02):
 
     What Matplotlib's ``loc="best"`` does, but among a few corners and with numpy: "best" walks
     every segment of every curve at every draw, a third of a live figure's update where the
-    curves have thousands of points. Markers count as data; unlabelled straight guides do not. ``size`` is the legend's (width, height) in axes fraction;
-    by default it is measured once and kept on the legend (its texts do not change).
+    curves have thousands of points. Markers count as data; unlabelled straight guides do not.
+
+    ``size`` is the legend's (width, height) in axes fraction; by default it is measured once and
+    kept on the legend (its texts do not change). Returns None, and moves nothing, when ``ax`` has
+    no legend or no size yet.
 
     Examples
     --------
