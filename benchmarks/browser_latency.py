@@ -73,6 +73,7 @@ def measure_slider(page, index, drags, slow=True):
            "first_max_ms": max((q["first_ms"] for q in quick if q["first_ms"] is not None), default=None),
            "identical_after": sum(q["identical_after"] for q in quick)}
     kernel = [k for q in quick for k in q["kernel_ms"]]
+    paint = [k for q in quick for k in q.get("paint_ms", [])]
     if slow:
         before = B.current_frame_hash(page)
         B.arm_frames(page)
@@ -81,8 +82,10 @@ def measure_slider(page, index, drags, slow=True):
         s = B.frame_stats(B.frames_quiet(page), before)
         out.update(slow_repaints=s["repaints"], slow_settle_ms=s["final_ms"], slow_drag_ms=s["drag_ms"])
         kernel += s["kernel_ms"]
+        paint += s.get("paint_ms", [])
     out["kernel_median_ms"] = statistics.median(kernel) if kernel else None
     out["kernel_p95_ms"] = percentile(kernel, 95)
+    out["paint_median_ms"] = statistics.median(paint) if paint else None
     return out
 
 
@@ -97,21 +100,23 @@ def run_page(page, drags, only=None):
             rows.append(row)
             print(f"  {row['label']:<40} median {row['median_ms']:7.1f} ms  p95 {row['p95_ms']:7.1f} ms  "
                   f"first {row['first_median_ms'] or 0:6.1f} ms  repaints/1 s {row.get('slow_repaints')}  "
-                  f"settle {row.get('slow_settle_ms', 0):6.1f} ms  kernel {row['kernel_median_ms'] or 0:5.1f} ms",
+                  f"settle {row.get('slow_settle_ms', 0):6.1f} ms  kernel {row['kernel_median_ms'] or 0:5.1f} ms  "
+                  f"paint {row['paint_median_ms'] or 0:5.1f} ms",
                   flush=True)
     return rows
 
 
 def table(results):
     lines = ["| notebook | slider | median [ms] | p95 [ms] | repaints in a 1 s drag | settle after it [ms] "
-             "| kernel-side update, median / p95 [ms] |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
+             "| kernel-side update, median / p95 [ms] | page's paint, median [ms] |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     fmt = lambda v: "–" if v is None else f"{v:.0f}"  # noqa: E731
     for nb, rows in results.items():
         for r in rows:
             lines.append(f"| {nb[:2]} | {r['label']} | {r['median_ms']:.0f} | {r['p95_ms']:.0f} | "
                          f"{r.get('slow_repaints', '')} | {fmt(r.get('slow_settle_ms'))} | "
-                         f"{fmt(r.get('kernel_median_ms'))} / {fmt(r.get('kernel_p95_ms'))} |")
+                         f"{fmt(r.get('kernel_median_ms'))} / {fmt(r.get('kernel_p95_ms'))} | "
+                         f"{fmt(r.get('paint_median_ms'))} |")
     return "\n".join(lines)
 
 

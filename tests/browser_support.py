@@ -854,7 +854,8 @@ FRAMES_SCRIPT = r"""
       let h = 2166136261 >>> 0;
       for (let i = 0; i < px.length; i += 3) h = Math.imul(h ^ px[i], 16777619) >>> 0;
       const k = rec.figEl.dataset ? parseFloat(rec.figEl.dataset.kernelMs) : NaN;  // a live figure's kernel time
-      rec.frames.push([t, h, Number.isFinite(k) ? k : null]);
+      const p = rec.figEl.dataset ? parseFloat(rec.figEl.dataset.paintMs) : NaN;  // and the page's paint of it
+      rec.frames.push([t, h, Number.isFinite(k) ? k : null, Number.isFinite(p) ? p : null]);
     }
     return out;
   };
@@ -920,7 +921,8 @@ def frame_stats(rec, before_hash=None):
       before the release);
     - ``repaints``: repaints during the drag (down to up) that showed a new picture;
     - ``identical_after``: repaints after the final picture that repeat it;
-    - ``kernel_ms``: a live figure's kernel-side time of each change painted (update and scene).
+    - ``kernel_ms``: a live figure's kernel-side time of each change painted (update and scene);
+    - ``paint_ms``: the page's time to paint each of them (``data-paint-ms``).
     """
     frames, up = rec["frames"], rec["up"][-1] if rec["up"] else None
     down = rec["down"][0] if rec["down"] else None
@@ -934,6 +936,7 @@ def frame_stats(rec, before_hash=None):
     final_t = next((t for t, h in reversed(changed) if h == final_hash), None)
     after = [t for t, *_ in frames if up is not None and t >= up]
     kernel = [f[2] for f in frames if len(f) > 2 and f[2] is not None]
+    paint = [f[3] for f in frames if len(f) > 3 and f[3] is not None]
     return {
         "first_ms": (after[0] - up) if after else None,
         "final_ms": max(final_t - last_input, 0.0) if final_t is not None else 0.0,
@@ -941,6 +944,7 @@ def frame_stats(rec, before_hash=None):
         "frames": len(frames),
         "identical_after": sum(1 for t, h, *_ in frames if final_t is not None and t > final_t and h == final_hash),
         "kernel_ms": kernel,
+        "paint_ms": paint,
         "drag_ms": (up - down) if up is not None and down is not None else None,
         "final_hash": final_hash,
     }

@@ -34,7 +34,7 @@ Examples
 """
 import numpy as np
 
-from crane.figures.plotting import place_legend
+from crane.figures.plotting import keep_ylim, place_legend
 from crane.params.units import KN, MM
 
 #: Where exact agreement of notebook 04's two q1 is drawn on the log scale [mm].
@@ -276,7 +276,7 @@ def show_forces(h, params, lifting, braking, *, F_p, F_p_needed, F_din_needed, F
         The runs' set (Q, F_din, T, t_k [s], v_diz [m/s]).
     lifting, braking : Result
         The paper's model, lifting and braking while lowering (``t``, ``x``, ``hoist_force``,
-        ``summary.drum_stop_s``).
+        ``drum_stop_s``).
     F_p, F_p_needed : ndarray
         The drive force of eq. (5) at ``lifting.t`` with the set's F_din and with the F_din that
         reaches v in T [N].
@@ -289,7 +289,7 @@ def show_forces(h, params, lifting, braking, *, F_p, F_p_needed, F_din_needed, F
     """
     p, lift, brake = params, lifting, braking
     v = p.v_diz
-    stop_sim = brake.summary.drum_stop_s
+    stop_sim = brake.drum_stop_s
     t = lift.t
     h.lines["F_p"].set_data(t, F_p * KN)
     h.lines["F_p_needed"].set_data(t, F_p_needed * KN)
@@ -310,12 +310,13 @@ def show_forces(h, params, lifting, braking, *, F_p, F_p_needed, F_din_needed, F
     af.set_xlim(0.0, t_lift)
     ab.set_xlim(0.0, t_brake)
     forces_l = np.r_[p.Q, p.Q + p.F_din, p.Q + F_din_needed] * KN
-    af.set_ylim(0.95 * forces_l.min(), forces_l.min() + 1.35 * (forces_l.max() - forces_l.min()))
+    # the room above the curves is the legends'
+    keep_ylim(af, 0.95 * forces_l.min(), forces_l.min() + 1.35 * (forces_l.max() - forces_l.min()))
     fb = brake.hoist_force * KN
     lo, hi = min(fb.min(), p.Q * KN), max(fb.max(), F_k_needed * KN)
-    ab.set_ylim(lo - 0.05 * (hi - lo), hi + 0.45 * (hi - lo))
+    keep_ylim(ab, lo - 0.05 * (hi - lo), hi + 0.45 * (hi - lo))
     top_l = max(lift.x[5].max(), v, v_T)
-    vf.set_ylim(-0.05 * top_l, 1.45 * top_l)
-    vb.set_ylim(-0.05 * v, 1.45 * v)
+    keep_ylim(vf, -0.05 * top_l, 1.45 * top_l)
+    keep_ylim(vb, -0.05 * v, 1.45 * v)
     for a, corners in zip(h.axes.flat, FORCES_LEGEND_CORNERS):
         place_legend(a, corners)

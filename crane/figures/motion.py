@@ -235,7 +235,7 @@ def show_motion(h, result, title=None):
 
 def _show_braking(h, result):
     """The drum stop, t_k, the phases and the floor of a braking run."""
-    stop = result.summary.drum_stop_s
+    stop = result.drum_stop_s
     t_end = float(result.t[-1])
     stopped = stop is not None
     x = stop if stopped else np.nan

@@ -114,6 +114,26 @@ def fit_y(ax, *arrays, margin=0.08, floor=None, sticky=True):
     ax.set_ylim(lo - pad, hi + pad)
 
 
+def keep_ylim(ax, lo, hi, fill=0.8, ahead=0.25):
+    """Set ``ax``'s y-limits to hold ``lo``..``hi``, keeping the limits it has while they hold
+    that range and it fills at least ``fill`` of them.
+
+    A slider drag changes the wanted range a little at every step; new limits mean new ticks,
+    a third of a live figure's scene. Limits that must grow grow by ``ahead`` of the range more,
+    on the side that grows, so that the next steps of the drag keep them. What a limit covers
+    beyond ``lo``..``hi`` is empty, so a legend placed in the wanted range's headroom stays off
+    the data.
+    """
+    span = hi - lo
+    now_lo, now_hi = ax.get_ylim()
+    if getattr(ax, "_crane_kept", False):  # limits this function set before
+        if now_lo <= lo and hi <= now_hi and span >= fill * (now_hi - now_lo):
+            return
+        lo, hi = lo - (ahead * span if lo < now_lo else 0.0), hi + (ahead * span if hi > now_hi else 0.0)
+    ax._crane_kept = True
+    ax.set_ylim(lo, hi)
+
+
 def lecture_mode():
     """True on the lecture page: ``CRANE_LECTURE=1`` (``scripts/lecture.sh``) or a Voila kernel.
 
@@ -277,16 +297,32 @@ def _is_guide(line, xy):
     return bool(np.ptp(xy[:, 0]) == 0 or np.ptp(xy[:, 1]) == 0)
 
 
+def _envelope(xy, chunks=512):
+    """A long curve as the lowest and the highest point of each of ``chunks`` runs of its points,
+    in turn (at each run's first x): what a box can cover of it, at a fraction of the points."""
+    n = len(xy)
+    k = -(-n // chunks)  # points a run
+    if k < 3 or not np.isfinite(xy).all():
+        return xy
+    starts = np.arange(0, n, k)
+    env = np.empty((2 * len(starts), 2))
+    env[0::2, 0] = env[1::2, 0] = xy[starts, 0]
+    env[0::2, 1] = np.minimum.reduceat(xy[:, 1], starts)
+    env[1::2, 1] = np.maximum.reduceat(xy[:, 1], starts)
+    return env
+
+
 def _points_in_axes(ax, step=0.01):
     """Every line of ``ax`` in axes fraction, with points inserted so that no two neighbours are
-    more than ``step`` apart (a two-point guide crosses a box without a vertex in it)."""
+    more than ``step`` apart (a two-point guide crosses a box without a vertex in it); a curve of
+    thousands of points as its envelope (:func:`_envelope`)."""
     to_axes = ax.transAxes.inverted()
     parts = []
     for line in ax.get_lines():
         xy = line.get_xydata()
         if not line.get_visible() or not len(xy) or _is_guide(line, xy):
             continue
-        f = to_axes.transform(line.get_transform().transform(np.asarray(xy, dtype=float)))
+        f = to_axes.transform(line.get_transform().transform(_envelope(np.asarray(xy, dtype=float))))
         f = f[np.isfinite(f).all(axis=1)]
         if len(f) > 1:
             d = np.diff(f, axis=0)

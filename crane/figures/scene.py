@@ -25,6 +25,8 @@ Coordinates: pixels of the figure at its dpi, origin top left (canvas
 convention; matplotlib's display coordinates have it bottom left). Sizes in
 pixels too (points x dpi / 72). Arrays travel as little-endian float32 bytes.
 """
+import functools
+
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.collections import Collection, QuadMesh
@@ -45,6 +47,14 @@ from crane.figures.mpl_private import Changed
 
 def css(color, alpha=None):
     """A matplotlib colour as CSS ``rgba(...)``; None when it is invisible."""
+    try:
+        return _css(color, alpha)  # a figure has a few colours, asked for thousands of times
+    except TypeError:  # an array: not hashable
+        return _css.__wrapped__(tuple(np.ravel(color)), alpha)
+
+
+@functools.lru_cache(maxsize=512)
+def _css(color, alpha):
     if color is None or (isinstance(color, str) and color.lower() == "none"):
         return None
     r, g, b, a = to_rgba(color, alpha)
@@ -96,10 +106,15 @@ class _Scene:
             self._renderer = self.fig.canvas.get_renderer()
         return self._renderer
 
-    def axes_key(self, ax):
-        """The limits and the place of ``ax`` (None for none): what moves its artists' pixels."""
+    def axes_key(self, ax, artist=None):
+        """The limits and the place of ``ax`` (None for none): what moves its artists' pixels.
+
+        Only the place for a spine on the axes' edge (its default position, no bounds): the
+        limits do not move it, and a slider that changes them need not translate it again."""
         if ax is None:
             return None
+        if isinstance(artist, Spine) and _on_edge(artist):
+            return tuple(ax.bbox.bounds)
         key = self._axes_keys.get(id(ax))
         if key is None:
             key = self._axes_keys[id(ax)] = (tuple(ax.viewLim.bounds), tuple(ax.bbox.bounds))
@@ -132,7 +147,7 @@ class _Scene:
             if a.get_visible():
                 self.axes(a)
             return
-        key = (a.get_visible(), self.fig_key, self.axes_key(a.axes))
+        key = (a.get_visible(), self.fig_key, self.axes_key(a.axes, a))
         cached = self.cache.get(id(a))
         if isinstance(a, Legend) and mpl_private.legend_location(a)[0] == 0:
             cached = None  # 'best' moves with the data, which leaves the legend itself fresh
@@ -210,7 +225,11 @@ class _Scene:
         if stroke and lw > 0 and len(pts) > 1:
             if line.get_drawstyle() not in (None, "default"):
                 pts = _steps(pts, line.get_drawstyle())
-            path_pts = _simplified(pts) if line.get_marker() in (None, "None", "none", " ", "") else pts
+            # four points a pixel column only for a solid, round-joined stroke: dashes would move
+            # along the column's extra length, a miter join would spike at its turns
+            columns = line.get_linestyle() == "-" and line.get_solid_joinstyle() == "round"
+            path_pts = (_simplified(pts, columns) if line.get_marker() in (None, "None", "none", " ", "")
+                        else pts)
             self.items.append({"k": "path", "xy": _f32(path_pts), "stroke": stroke, "lw": lw,
                                "dash": _dashes(mpl_private.dash_pattern(line), self.px_per_pt) if line.get_linestyle() != "-" else None,
                                "cap": line.get_solid_capstyle(), "join": line.get_solid_joinstyle(), "clip": clip})
@@ -373,10 +392,11 @@ class _Scene:
     def _axis(self, axis):
         ticks = mpl_private.ticks_to_draw(axis)
         group = f"axis{id(axis)}"
+        # grid lines, then the tick marks of each side, then the labels: Matplotlib draws them
+        # tick by tick, but the grid lies inside the axes and the labels outside
+        for part in ("gridline", "tick1line", "tick2line"):
+            self.tick_lines([getattr(tick, part) for tick in ticks])
         for tick in ticks:
-            for line in (tick.gridline, tick.tick1line, tick.tick2line):
-                if line.get_visible():
-                    self.line(line)
             for label in (tick.label1, tick.label2):
                 if label.get_visible():
                     self.text(label, group=group)
@@ -384,6 +404,41 @@ class _Scene:
         offset = axis.offsetText
         if offset.get_visible() and offset.get_text():
             self.offset_text(axis, group)
+
+    def tick_lines(self, lines):
+        """One kind of an axis's tick lines (its grid lines, or its tick marks on one side) as few
+        items: a run of lines that look alike is one path broken by NaN, or one markers item.
+
+        An axis has a dozen ticks, each with three lines of two points at most; one item each
+        made a third of a scene whose limits change (and as many items for the page to draw).
+        """
+        lines = [line for line in lines if line.get_visible()]
+        i = 0
+        while i < len(lines):
+            first = len(self.items)
+            self.line(lines[i])
+            look = _look(lines[i])
+            j = i + 1
+            if len(self.items) - first == 1 and look is not None:
+                while j < len(lines) and _same(_look(lines[j]), look):
+                    j += 1
+            if j > i + 1:
+                item, run = self.items[first], lines[i:j]
+                # the data as set (a tick's place, in floats), not recached line by line
+                xy = [np.column_stack(np.broadcast_arrays(np.ravel(np.asarray(line.get_xdata(orig=True), dtype=float)),
+                                                          np.ravel(np.asarray(line.get_ydata(orig=True), dtype=float))))
+                      for line in run]
+                trans = run[0].get_transform()
+                if all(line.get_transform() is trans for line in run):  # the same for a side's ticks
+                    sizes = np.cumsum([len(p) for p in xy])[:-1]
+                    pts = np.split(self.flip(trans.transform(np.vstack(xy))), sizes)
+                else:
+                    pts = [self.flip(line.get_transform().transform(p)) for line, p in zip(run, xy)]
+                if item["k"] == "path":
+                    gap = np.full((1, 2), np.nan)
+                    pts = [part for p in pts for part in (p, gap)][:-1]
+                item["xy"] = _f32(np.vstack(pts))
+            i = j
 
     def axis_label(self, axis, group):
         lab = axis.label
@@ -486,10 +541,71 @@ class _Scene:
             self.artist(a)
 
 
-def _simplified(pts):
-    """A long polyline with the points dropped that no pixel would show (matplotlib's own path
-    simplification, as Agg applies it; ``path.simplify_threshold``); NaN gaps are kept."""
-    if len(pts) < 256 or not np.all(np.isfinite(pts)):
+def _on_edge(spine):
+    """A straight spine at its axes' edge: the default position, whatever the limits."""
+    try:
+        return (spine.spine_type in ("left", "right", "top", "bottom") and spine.get_bounds() is None
+                and tuple(spine.get_position()) == ("outward", 0.0))
+    except Exception:  # noqa: BLE001 - a spine that cannot say so is keyed on the limits too
+        return False
+
+
+def _look(line):
+    """What a line looks like on the page, apart from where it is (None: it cannot be said)."""
+    try:
+        return (line.get_color(), line.get_alpha(), line.get_linewidth(), line.get_linestyle(),
+                line.get_drawstyle(), line.get_marker(), line.get_markersize(), line.get_markeredgewidth(),
+                line.get_markeredgecolor(), line.get_markerfacecolor(), line.get_solid_capstyle(),
+                line.get_solid_joinstyle(), line.get_clip_on(), line.get_clip_box())
+    except Exception:  # noqa: BLE001 - a line that cannot say how it looks is drawn alone
+        return None
+
+
+def _same(a, b):
+    """``a == b`` for two :func:`_look` tuples; False where a colour is an array (ambiguous)."""
+    if a is None or b is None or len(a) != len(b):
+        return False
+    try:
+        return all(x is y or bool(x == y) for x, y in zip(a, b))
+    except (TypeError, ValueError):
+        return False
+
+
+def _columns(pts):
+    """A long curve whose x never decreases as four points per pixel column: the first, the
+    lowest, the highest and the last (what a 1-px column shows of it); None when it is not such a
+    curve or has no more than four points a column.
+
+    The lowest and highest are joined in that order whatever the curve's order within the column:
+    the stroke covers the same pixels. A tenth of the time of Matplotlib's simplification on a
+    curve of 35,000 points.
+    """
+    x = pts[:, 0]
+    if not np.isfinite(pts).all() or np.any(np.diff(x) < 0):
+        return None
+    col = np.floor(x)
+    starts = np.flatnonzero(np.r_[True, col[1:] != col[:-1]])
+    if 4 * len(starts) >= len(pts):
+        return None
+    last = np.r_[starts[1:], len(pts)] - 1
+    out = np.empty((len(starts), 4, 2))
+    out[:, 0], out[:, 3] = pts[starts], pts[last]
+    out[:, 1, 0] = out[:, 2, 0] = 0.5 * (pts[starts, 0] + pts[last, 0])
+    out[:, 1, 1] = np.minimum.reduceat(pts[:, 1], starts)
+    out[:, 2, 1] = np.maximum.reduceat(pts[:, 1], starts)
+    return out.reshape(-1, 2)
+
+
+def _simplified(pts, columns=False):
+    """A long polyline with the points dropped that no pixel would show: with ``columns``, four
+    a pixel column for a curve over x (:func:`_columns`), else matplotlib's own path
+    simplification, as Agg applies it (``path.simplify_threshold``); NaN gaps are kept."""
+    if len(pts) < 256:
+        return pts
+    columns = _columns(pts) if columns and len(pts) >= 2048 else None
+    if columns is not None:
+        return columns
+    if not np.all(np.isfinite(pts)):
         return pts
     cleaned = Path(pts).cleaned(simplify=True)
     keep = cleaned.codes != Path.STOP

@@ -289,7 +289,7 @@ class ForcesExplorer(LiveFigure):
         v_T = drum_speed_at_T(p)
         v_T_sim = value_at(lift.t, lift.x[5], p.T)
         v_settled = float(lift.x[5, -1])  # F_p = Q after T: the momentum is conserved
-        stop_sim = brake.summary.drum_stop_s
+        stop_sim = brake.drum_stop_s
         t = lift.t
         show_forces(self.drawing, p, lift, brake, F_p=drive_force(t, p.Q, p.F_din, p.T),
                     F_p_needed=drive_force(t, p.Q, F_needed, p.T), F_din_needed=F_needed,

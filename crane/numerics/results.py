@@ -291,6 +291,13 @@ class Result:
         rows = getattr(self.model.girder, "output_rows", None)
         return {} if rows is None else rows(self.params, 2 * self.n + 3)
 
+    @property
+    def drum_stop_s(self):
+        """When the drum stops [s] (braking), None when not within the run: the summary's
+        ``drum_stop_s`` without its peaks (what an explorer asks for at every slider step)."""
+        stop = self.events.get("drum_stop")
+        return None if stop is None or not math.isfinite(stop) else float(stop)
+
     @cached_property
     def summary(self):
         """The :class:`Summary` of the run; peaks refined between samples."""
@@ -305,7 +312,6 @@ class Result:
         S_row[n - 2], S_row[2 * n - 2], S_row[2 * n] = p.c_ue, p.b2, p.c_ue * p.f_st
         t_peak, q1_max = self.peak(q1_row, q1, q1d)
         _, S_max = self.peak(S_row, S, S_dot)
-        stop = self.events.get("drum_stop")
         q1_static = model.q1_static
         extra = {}
         girder = model.girder
@@ -324,7 +330,7 @@ class Result:
             q1_static_m=q1_static, q1_max_m=q1_max, t_q1_max_s=t_peak,
             psi_girder=q1_max / q1_static, rope_force_max_N=S_max,
             psi_rope=S_max / (p.m2 * p.g),
-            drum_stop_s=None if stop is None or not math.isfinite(stop) else float(stop),
+            drum_stop_s=self.drum_stop_s,
             t_liftoff_s=None if self.events.get("liftoff") is None else float(self.events["liftoff"]),
             load_height_min_m=float(np.min(model.load_height(self.q))),
             holding_force_max_N=self._holding_force_max(),
@@ -408,8 +414,8 @@ def _accelerations(phases, t, x, index):
         sel = index == k
         if sel.any():
             ts = t[sel]
-            b = phase.forcing @ np.vstack([np.ones_like(ts), ts, ts * ts])
-            out[:, sel] = (phase.A @ x[:, sel] + b)[n:]
+            # only the rows of q̈ (the others are q̇, already in x)
+            out[:, sel] = phase.A[n:] @ x[:, sel] + phase.forcing[n:] @ np.vstack([np.ones_like(ts), ts, ts * ts])
     return out
 
 
