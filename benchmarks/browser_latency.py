@@ -86,6 +86,9 @@ def measure_slider(page, index, drags, slow=True):
     out["kernel_median_ms"] = statistics.median(kernel) if kernel else None
     out["kernel_p95_ms"] = percentile(kernel, 95)
     out["paint_median_ms"] = statistics.median(paint) if paint else None
+    for key in ("to_message_ms", "message_to_picture_ms"):
+        values = [q[key] for q in quick if q.get(key) is not None]
+        out[key.replace("_ms", "_median_ms")] = statistics.median(values) if values else None
     return out
 
 
@@ -101,22 +104,25 @@ def run_page(page, drags, only=None):
             print(f"  {row['label']:<40} median {row['median_ms']:7.1f} ms  p95 {row['p95_ms']:7.1f} ms  "
                   f"first {row['first_median_ms'] or 0:6.1f} ms  repaints/1 s {row.get('slow_repaints')}  "
                   f"settle {row.get('slow_settle_ms', 0):6.1f} ms  kernel {row['kernel_median_ms'] or 0:5.1f} ms  "
-                  f"paint {row['paint_median_ms'] or 0:5.1f} ms",
+                  f"paint {row['paint_median_ms'] or 0:5.1f} ms  input->message {row['to_message_median_ms'] or 0:5.1f} ms  "
+                  f"message->picture {row['message_to_picture_median_ms'] or 0:5.1f} ms",
                   flush=True)
     return rows
 
 
 def table(results):
     lines = ["| notebook | slider | median [ms] | p95 [ms] | repaints in a 1 s drag | settle after it [ms] "
-             "| kernel-side update, median / p95 [ms] | page's paint, median [ms] |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| kernel-side update, median / p95 [ms] | page's paint, median [ms] "
+             "| last input to the message, median [ms] | message to the picture, median [ms] |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     fmt = lambda v: "–" if v is None else f"{v:.0f}"  # noqa: E731
     for nb, rows in results.items():
         for r in rows:
             lines.append(f"| {nb[:2]} | {r['label']} | {r['median_ms']:.0f} | {r['p95_ms']:.0f} | "
                          f"{r.get('slow_repaints', '')} | {fmt(r.get('slow_settle_ms'))} | "
                          f"{fmt(r.get('kernel_median_ms'))} / {fmt(r.get('kernel_p95_ms'))} | "
-                         f"{fmt(r.get('paint_median_ms'))} |")
+                         f"{fmt(r.get('paint_median_ms'))} | {fmt(r.get('to_message_median_ms'))} | "
+                         f"{fmt(r.get('message_to_picture_median_ms'))} |")
     return "\n".join(lines)
 
 

@@ -855,7 +855,8 @@ FRAMES_SCRIPT = r"""
       for (let i = 0; i < px.length; i += 3) h = Math.imul(h ^ px[i], 16777619) >>> 0;
       const k = rec.figEl.dataset ? parseFloat(rec.figEl.dataset.kernelMs) : NaN;  // a live figure's kernel time
       const p = rec.figEl.dataset ? parseFloat(rec.figEl.dataset.paintMs) : NaN;  // and the page's paint of it
-      rec.frames.push([t, h, Number.isFinite(k) ? k : null, Number.isFinite(p) ? p : null]);
+      const r = rec.figEl.dataset ? parseFloat(rec.figEl.dataset.received) : NaN;  // when its message came
+      rec.frames.push([t, h, Number.isFinite(k) ? k : null, Number.isFinite(p) ? p : null, Number.isFinite(r) ? r : null]);
     }
     return out;
   };
@@ -922,7 +923,10 @@ def frame_stats(rec, before_hash=None):
     - ``repaints``: repaints during the drag (down to up) that showed a new picture;
     - ``identical_after``: repaints after the final picture that repeat it;
     - ``kernel_ms``: a live figure's kernel-side time of each change painted (update and scene);
-    - ``paint_ms``: the page's time to paint each of them (``data-paint-ms``).
+    - ``paint_ms``: the page's time to paint each of them (``data-paint-ms``);
+    - ``to_message_ms``, ``message_to_picture_ms``: the final picture's time split at the
+      arrival of its message (``data-received``): the kernel and the way there and back, then the
+      page (waiting for a display frame, painting).
     """
     frames, up = rec["frames"], rec["up"][-1] if rec["up"] else None
     down = rec["down"][0] if rec["down"] else None
@@ -937,6 +941,9 @@ def frame_stats(rec, before_hash=None):
     after = [t for t, *_ in frames if up is not None and t >= up]
     kernel = [f[2] for f in frames if len(f) > 2 and f[2] is not None]
     paint = [f[3] for f in frames if len(f) > 3 and f[3] is not None]
+    # of the final picture: from the last input to its message, and from the message to the picture
+    final = next((f for f in frames if f[0] == final_t), None) if final_t is not None else None
+    came = final[4] if final is not None and len(final) > 4 else None
     return {
         "first_ms": (after[0] - up) if after else None,
         "final_ms": max(final_t - last_input, 0.0) if final_t is not None else 0.0,
@@ -945,6 +952,8 @@ def frame_stats(rec, before_hash=None):
         "identical_after": sum(1 for t, h, *_ in frames if final_t is not None and t > final_t and h == final_hash),
         "kernel_ms": kernel,
         "paint_ms": paint,
+        "to_message_ms": (came - last_input) if came is not None else None,
+        "message_to_picture_ms": (final_t - came) if came is not None else None,
         "drag_ms": (up - down) if up is not None and down is not None else None,
         "final_hash": final_hash,
     }

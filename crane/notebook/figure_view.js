@@ -484,6 +484,7 @@ function render({model, el}) {
 
   function onMessage(msg, buffers) {
     if (!msg || !msg.kind) return;
+    box.dataset.received = performance.now().toFixed(1);  // when the last scene came (a benchmark reads it)
     if (msg.kind === 'full') {
       scene = {frame: msg.frame, width: msg.width, height: msg.height, kernel_ms: msg.kernel_ms,
                values: msg.values, axes: msg.axes, items: unpack(msg.items, buffers)};
