@@ -100,35 +100,32 @@ def peak_in_step(phase, t0, x0, width, row):
     G = augmented(phase.A, phase.forcing)
     y0 = augmented_state(x0, t0)
     slope_row = row @ G
-
-    def slope(s):
-        return float(slope_row @ (expm(G * s) @ y0))
-
-    ends = [(t0, float(row @ y0)), (t0 + width, float(row @ (expm(G * width) @ y0)))]
+    y_end = expm(G * width) @ y0
+    ends = [(t0, float(row @ y0)), (t0 + width, float(row @ y_end))]
     best = max(ends, key=lambda e: e[1])
-    if width > 0.0 and slope(0.0) > 0.0 > slope(width):
-        s = brentq(slope, 0.0, width, xtol=1e-15, rtol=4 * np.finfo(float).eps)
-        value = float(row @ (expm(G * s) @ y0))
+    if width > 0.0 and slope_row @ y0 > 0.0 > slope_row @ y_end:
+        s, y_s = _falls_through_zero(G, slope_row, y0, width)
+        value = float(row @ y_s)
         if value > best[1]:
             best = (t0 + s, value)
     return best
 
 
-def _locate_event(G, event, y_a, width):
-    """Time s in (0, width] where event·x(s) falls through zero, x(s) = exp(G s) y_a.
+def _falls_through_zero(G, row, y_a, width):
+    """Time s in [0, width] where row·y(s) falls through zero, y(s) = exp(G s) y_a, and y(s).
 
-    Newton's method from the secant guess (the event value is smooth inside
-    one output step, so two or three iterations reach round-off); brentq on
-    the bracket if Newton leaves it.
+    ``row`` is an output on the augmented state (an event, a peak's slope), positive at s = 0
+    and not at ``width``. Newton's method from the secant guess, with the output's rate row·G·y
+    (it is smooth inside one output step, so two or three iterations reach round-off); Brent's
+    method on the bracket if Newton leaves it.
     """
-    n = event.shape[0]
-    g_a = event @ y_a[:n]
-    y_b = expm(G * width) @ y_a
-    g_b = event @ y_b[:n]
+    rate = row @ G
+    g_a = row @ y_a
+    g_b = row @ (expm(G * width) @ y_a)
     s = width * g_a / (g_a - g_b) if g_a != g_b else width
     for _ in range(8):
         y = expm(G * s) @ y_a
-        g, slope = event @ y[:n], event @ (G @ y)[:n]
+        g, slope = row @ y, rate @ y
         if slope == 0.0:
             break
         step = g / slope
@@ -137,8 +134,16 @@ def _locate_event(G, event, y_a, width):
             break
         if abs(step) <= 1e-14 * width:
             return s, expm(G * s) @ y_a
-    s = brentq(lambda s_: event @ (expm(G * s_) @ y_a)[:n], 0.0, width, xtol=1e-15, rtol=1e-15)
+    s = brentq(lambda s_: row @ (expm(G * s_) @ y_a), 0.0, width, xtol=1e-15, rtol=1e-15)
     return s, expm(G * s) @ y_a
+
+
+def _locate_event(G, event, y_a, width):
+    """Time s in (0, width] where event·x(s) falls through zero, x(s) = exp(G s) y_a, and the
+    augmented state then (:func:`_falls_through_zero`)."""
+    row = np.zeros(len(y_a))
+    row[:event.shape[0]] = event
+    return _falls_through_zero(G, row, y_a, width)
 
 
 def run_phase(phase, t0, x0, t_out, t_stop):
