@@ -52,3 +52,16 @@ def test_axes_without_a_legend_or_a_size_are_left_alone():
     ax.legend()
     ax.set_position([0.1, 0.1, 0.0, 0.0])
     assert place_legend(ax, ("upper right",)) is None  # no size
+
+
+def test_a_narrow_peak_of_a_long_curve_counts():
+    """A curve of 34,501 samples (07's braking runs) low everywhere but for a peak of 5 samples
+    into the upper right corner: thinned to its envelope for the search, the peak still counts."""
+    t = np.linspace(0.0, 1.0, 34501)
+    y = np.full_like(t, 0.1)
+    y[31050:31055] = 0.97  # at t = 0.9, narrower than one of the envelope's runs (68 samples)
+    ax = Figure(figsize=(6, 3)).subplots()
+    ax.plot(t, y, label="a long curve with a narrow peak")
+    ax.set_ylim(0.0, 1.0)
+    ax.legend(fontsize=9)
+    assert place_legend(ax, ("upper right", "upper left")) == "upper left"
