@@ -4,7 +4,9 @@ Opens notebooks in JupyterLab (Run All Cells) or on the lecture page (Voila,
 the ``lecture`` template) in headless Chromium, 1366 x 768, and drags every
 slider of every explorer with the mouse:
 
-- ``--drags`` quick drags (six mouse moves within a few ms, then the release);
+- ``--drags`` quick drags (six mouse moves, then the release; each move is a round trip to
+  Chromium, so the six take 300-400 ms on the 2-core machine; ``--hand``: one move per display
+  frame over 0.25 s, dispatched in the page, as a hand drags);
   per drag, ``final_ms`` is the time from the last input (move or release) to
   the repaint that first shows the final picture, ``first_ms`` the time from
   the release to the first repaint after it (the measure of issue 12);
@@ -55,7 +57,7 @@ open_lab = B.open_in_lab
 wait_canvases = B.wait_figures_drawn
 
 
-def measure_slider(page, index, drags, slow=True):
+def measure_slider(page, index, drags, slow=True, hand=False):
     info = page.evaluate(B.MARK_INDEX_SCRIPT, index)
     if not info.get("figure"):
         return None
@@ -64,14 +66,18 @@ def measure_slider(page, index, drags, slow=True):
     for k in range(drags):
         before = B.current_frame_hash(page)
         B.arm_frames(page)
-        B.drag_slider_to(page, FRACTIONS[(k + index) % len(FRACTIONS)])
-        quick.append(B.frame_stats(B.frames_quiet(page), before))
+        fraction = FRACTIONS[(k + index) % len(FRACTIONS)]
+        moves = B.hand_drag_to(page, fraction)["moves"] if hand else 6
+        if not hand:
+            B.drag_slider_to(page, fraction)
+        quick.append({**B.frame_stats(B.frames_quiet(page), before), "moves": moves})
     out = {"label": info["label"], "quick": quick,
            "median_ms": statistics.median(q["final_ms"] for q in quick),
            "p95_ms": percentile([q["final_ms"] for q in quick], 95),
            "first_median_ms": percentile([q["first_ms"] for q in quick], 50),
            "first_max_ms": max((q["first_ms"] for q in quick if q["first_ms"] is not None), default=None),
-           "identical_after": sum(q["identical_after"] for q in quick)}
+           "identical_after": sum(q["identical_after"] for q in quick),
+           "moves_median": statistics.median(q["moves"] for q in quick)}
     kernel = [k for q in quick for k in q["kernel_ms"]]
     paint = [k for q in quick for k in q.get("paint_ms", [])]
     if slow:
@@ -92,13 +98,13 @@ def measure_slider(page, index, drags, slow=True):
     return out
 
 
-def run_page(page, drags, only=None):
+def run_page(page, drags, only=None, hand=False):
     labels = page.evaluate(B.SLIDER_LABELS_SCRIPT)
     rows = []
     for index, label in enumerate(labels):
         if only and not any(label.startswith(o) for o in only):
             continue
-        row = measure_slider(page, index, drags)
+        row = measure_slider(page, index, drags, hand=hand)
         if row:
             rows.append(row)
             print(f"  {row['label']:<40} median {row['median_ms']:7.1f} ms  p95 {row['p95_ms']:7.1f} ms  "
@@ -126,7 +132,7 @@ def table(results):
     return "\n".join(lines)
 
 
-def run(app="lab", notebooks=("06", "07"), drags=6, only=None, out=ROOT / "test-output" / "browser"):
+def run(app="lab", notebooks=("06", "07"), drags=6, only=None, out=ROOT / "test-output" / "browser", hand=False):
     """Drag every slider of the notebooks ``notebooks`` (number prefixes) in ``app``; returns
     ``{"app", "results": {notebook: [row, ...]}, "table"}`` and writes ``drag_latency_<app>.json``."""
     out = Path(out)
@@ -145,7 +151,7 @@ def run(app="lab", notebooks=("06", "07"), drags=6, only=None, out=ROOT / "test-
                         page = context.new_page()
                         open_lab(page, server, name)
                         wait_canvases(page)
-                        results[name] = run_page(page, drags, only)
+                        results[name] = run_page(page, drags, only, hand)
                         page.close()
             else:
                 for name in names:
@@ -156,7 +162,7 @@ def run(app="lab", notebooks=("06", "07"), drags=6, only=None, out=ROOT / "test-
                         page = context.new_page()
                         page.goto(f"{server.base}/")
                         wait_canvases(page, timeout_s=180)
-                        results[name] = run_page(page, drags, only)
+                        results[name] = run_page(page, drags, only, hand)
                         page.close()
     text = json.dumps(results, indent=2)
     write_new(out / f"drag_latency_{app}.json", lambda handle: handle.write(text), overwrite=True)  # whole or not at all
@@ -170,8 +176,10 @@ def main(argv=None):
     parser.add_argument("--drags", type=int, default=6)
     parser.add_argument("--only", nargs="*", help="slider label prefixes")
     parser.add_argument("--out", default=str(ROOT / "test-output" / "browser"))
+    parser.add_argument("--hand", action="store_true",
+                        help="quick drags as a hand makes them: one move per display frame over 0.25 s")
     args = parser.parse_args(argv)
-    print(run(args.app, args.notebooks, args.drags, args.only, args.out)["table"])
+    print(run(args.app, args.notebooks, args.drags, args.only, args.out, args.hand)["table"])
     return 0
 
 

@@ -19,4 +19,6 @@ VENV=${CRANE_VENV:-.venv}
 bash scripts/setup.sh test
 CRANE_CHROMIUM=$(cat "$VENV/crane-chromium" 2>/dev/null || true)
 export CRANE_CHROMIUM
-exec "$VENV/bin/python" -m pytest "$@"
+# two workers (the machine has two cores): the browser tests in turn on one, the other files on
+# both (tests/conftest.py groups them); `-n 0` after it runs everything in this one process
+exec "$VENV/bin/python" -m pytest -n 2 --dist loadgroup "$@"

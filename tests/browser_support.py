@@ -480,6 +480,50 @@ def drag_slider_to(page, fraction, steps=6):
     page.mouse.up()
 
 
+#: A drag as a hand makes it: the handle pressed, one pointer move per display frame
+#: (``requestAnimationFrame``, 60 a second when the page keeps up) over ``duration`` ms,
+#: then the release, dispatched in the page. Playwright's mouse moves each wait for a round
+#: trip to Chromium (six took 300-400 ms on the 2-core machine), slower than a hand.
+HAND_DRAG_SCRIPT = r"""
+async ([fraction, duration]) => {
+  const root = document.querySelector('[data-crane-test=slider]');
+  const handle = root.querySelector('.noUi-handle');
+  const track = root.querySelector('.noUi-target, .slider');
+  const hb = handle.getBoundingClientRect(), tb = track.getBoundingClientRect();
+  const x0 = hb.left + hb.width / 2, y = hb.top + hb.height / 2, x1 = tb.left + fraction * tb.width;
+  // as a real mouse does: a pointer event, then its mouse event (noUiSlider listens to the
+  // mouse events in Chromium, the frame record to the pointer events)
+  const fire = (type, x, buttons) => {
+    const init = {bubbles: true, cancelable: true, composed: true, clientX: x, clientY: y,
+                  button: 0, buttons, view: window};
+    handle.dispatchEvent(new PointerEvent(type, {...init, pointerId: 1, pointerType: 'mouse', isPrimary: true}));
+    handle.dispatchEvent(new MouseEvent(type.replace('pointer', 'mouse'), init));
+  };
+  fire('pointerdown', x0, 1);
+  const start = performance.now();
+  let moves = 0;
+  await new Promise(done => {
+    const step = () => {
+      const f = Math.min(1, (performance.now() - start) / duration);
+      fire('pointermove', x0 + (x1 - x0) * f, 1);
+      moves += 1;
+      if (f < 1) requestAnimationFrame(step); else done();
+    };
+    requestAnimationFrame(step);
+  });
+  fire('pointerup', x1, 0);
+  return {moves, ms: performance.now() - start};
+}
+"""
+
+
+def hand_drag_to(page, fraction, duration_s=0.25):
+    """Drag the marked slider's handle to ``fraction`` of its track as a hand does: one move per
+    display frame over ``duration_s`` (:data:`HAND_DRAG_SCRIPT`); returns ``{"moves", "ms"}``."""
+    scroll_to_slider(page)
+    return page.evaluate(HAND_DRAG_SCRIPT, [fraction, 1e3 * duration_s])
+
+
 def arm(page):
     """Start a latency measurement (before the drag)."""
     page.evaluate(ARM_SCRIPT, [page.locator("[data-crane-test=readout]").element_handle(),

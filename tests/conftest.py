@@ -76,18 +76,29 @@ def _book_asked_for(config):
 
 def pytest_collection_modifyitems(config, items):
     """The whole suite leaves out the book's tests (building the book takes minutes: the notebooks
-    run again, the PDF is printed); ``.ci/run`` runs them after the suite, as a step of its own."""
-    if _book_asked_for(config):
-        return
-    book = [item for item in items if item.get_closest_marker("book")]
-    if book:
-        items[:] = [item for item in items if not item.get_closest_marker("book")]
-        config.hook.pytest_deselected(items=book)
-        config._crane_book_deselected = len(book)
+    run again, the PDF is printed); ``.ci/run`` runs them after the suite, as a step of its own.
+
+    With two workers (``bash scripts/test.sh`` runs ``-n 2 --dist loadgroup``): the browser tests
+    run one after another on one worker, first (they are half of the suite's time, and one
+    Chromium at a time is what they were measured with); every other file runs whole on one
+    worker (its module fixtures are built once)."""
+    if not _book_asked_for(config):
+        book = [item for item in items if item.get_closest_marker("book")]
+        if book:
+            items[:] = [item for item in items if not item.get_closest_marker("book")]
+            config.hook.pytest_deselected(items=book)
+            config._crane_book_deselected = len(book)
+    for item in items:
+        browser = item.get_closest_marker("browser") or item.get_closest_marker("book")
+        item.add_marker(pytest.mark.xdist_group("browser" if browser else item.nodeid.split("::")[0]))
+    items.sort(key=lambda item: not item.get_closest_marker("browser"))  # stable: the order within stays
 
 
 def pytest_terminal_summary(terminalreporter, config):
     count = getattr(config, "_crane_book_deselected", 0)
-    if count:
-        terminalreporter.write_line(f"the book's {count} tests were left out: they run with "
+    # with workers (-n 2) the workers collect, so this process does not know the count
+    workers = not hasattr(config, "workerinput") and getattr(config.option, "numprocesses", None)
+    if count or (workers and not _book_asked_for(config)):
+        what = f"the book's {count} tests were" if count else "the book's tests were"
+        terminalreporter.write_line(f"{what} left out: they run with "
                                     f"`bash scripts/test.sh -m book` (.ci/run's second step)")
