@@ -104,15 +104,16 @@ def peak_in_step(phase, t0, x0, width, row):
     ends = [(t0, float(row @ y0)), (t0 + width, float(row @ y_end))]
     best = max(ends, key=lambda e: e[1])
     if width > 0.0 and slope_row @ y0 > 0.0 > slope_row @ y_end:
-        s, y_s = _falls_through_zero(G, slope_row, y0, width)
+        s, y_s = _falls_through_zero(G, slope_row, y0, width, y_end)
         value = float(row @ y_s)
         if value > best[1]:
             best = (t0 + s, value)
     return best
 
 
-def _falls_through_zero(G, row, y_a, width):
-    """Time s in [0, width] where row·y(s) falls through zero, y(s) = exp(G s) y_a, and y(s).
+def _falls_through_zero(G, row, y_a, width, y_b):
+    """Time s in [0, width] where row·y(s) falls through zero, y(s) = exp(G s) y_a, and y(s);
+    ``y_b`` is y(width), which the callers have already.
 
     ``row`` is an output on the augmented state (an event, a peak's slope), positive at s = 0
     and not at ``width``. Newton's method from the secant guess, with the output's rate row·G·y
@@ -121,7 +122,7 @@ def _falls_through_zero(G, row, y_a, width):
     """
     rate = row @ G
     g_a = row @ y_a
-    g_b = row @ (expm(G * width) @ y_a)
+    g_b = row @ y_b
     s = width * g_a / (g_a - g_b) if g_a != g_b else width
     for _ in range(8):
         y = expm(G * s) @ y_a
@@ -138,12 +139,12 @@ def _falls_through_zero(G, row, y_a, width):
     return s, expm(G * s) @ y_a
 
 
-def _locate_event(G, event, y_a, width):
+def _locate_event(G, event, y_a, width, y_b):
     """Time s in (0, width] where event·x(s) falls through zero, x(s) = exp(G s) y_a, and the
-    augmented state then (:func:`_falls_through_zero`)."""
+    augmented state then (:func:`_falls_through_zero`; ``y_b`` = exp(G width) y_a)."""
     row = np.zeros(len(y_a))
     row[:event.shape[0]] = event
-    return _falls_through_zero(G, row, y_a, width)
+    return _falls_through_zero(G, row, y_a, width, y_b)
 
 
 def run_phase(phase, t0, x0, t_out, t_stop):
@@ -196,8 +197,8 @@ def run_phase(phase, t0, x0, t_out, t_stop):
         if len(below) or phase.event @ y_stop[:n] <= 0.0:
             i = below[0] if len(below) else len(taus)
             tau_a, y_a = (taus[i - 1], Y[:, i - 1]) if i > 0 else (0.0, y0)
-            tau_b = taus[i] if i < len(taus) else t_stop - t0
+            tau_b, y_b = (taus[i], Y[:, i]) if i < len(taus) else (t_stop - t0, y_stop)
 
-            s_hit, y_hit = _locate_event(G, phase.event, y_a, tau_b - tau_a)
+            s_hit, y_hit = _locate_event(G, phase.event, y_a, tau_b - tau_a, y_b)
             return Y[:n, :i], t0 + tau_a + s_hit, y_hit[:n], True
     return Y[:n], t_stop, y_stop[:n], False
