@@ -489,12 +489,14 @@ function render({model, el}) {
       scene = {frame: msg.frame, width: msg.width, height: msg.height, kernel_ms: msg.kernel_ms,
                values: msg.values, axes: msg.axes, items: unpack(msg.items, buffers)};
     } else if (msg.kind === 'patch') {
-      if (!scene || scene.frame !== msg.base || scene.items.length !== msg.n) {
+      if (!scene || scene.frame !== msg.base || scene.items.length !== msg.base_n || !Array.isArray(msg.src)) {
         model.send({kind: 'resend'});  // missed a frame: ask for all of it
         return;
       }
-      const items = scene.items.slice();
-      unpack(msg.items, buffers).forEach((item, j) => { items[msg.index[j]] = item; });
+      // item j: the base's item src[j], or the next one sent (FigureView.show)
+      const sent = unpack(msg.items, buffers), base = scene.items;
+      let next = 0;
+      const items = msg.src.map(k => (k >= 0 ? base[k] : sent[next++]));
       scene = {...scene, frame: msg.frame, kernel_ms: msg.kernel_ms, values: msg.values, axes: msg.axes || scene.axes,
                items};
     } else {

@@ -14,9 +14,11 @@ The messages, kernel to browser (custom widget messages; arrays as binary
 buffers, an item's ``"xy"`` or ``"rgba"`` then holds ``{"$buffer": k}``):
 
 - ``{"kind": "full", "frame", "width", "height", "items", "kernel_ms", "values", "axes"}``: the whole scene;
-- ``{"kind": "patch", "frame", "base", "n", "index", "items", "kernel_ms", "values", "axes"}``:
-  ``items[j]`` replaces item ``index[j]`` of the scene of frame ``base``,
-  which has ``n`` items.
+- ``{"kind": "patch", "frame", "base", "base_n", "src", "items", "kernel_ms", "values", "axes"}``:
+  the scene of frame ``base`` (which has ``base_n`` items) becomes one of ``len(src)`` items:
+  item ``j`` is the base's item ``src[j]`` when ``src[j] >= 0``, else the next one of ``items``.
+  So a change of the items' count (a tick more on an axis that zoomed out) costs the items
+  that changed, not the whole scene (:func:`patch_sources`).
 
 ``values`` are the values of the sliders of ``inputs`` the scene was computed for (the view
 writes them into ``data-values``).
@@ -143,15 +145,14 @@ class FigureView(anywidget.AnyWidget):
         if not self.first_scene:  # the first one goes as the widget's state
             self.patched = len(scene["items"])
             self.first_scene = {**scene, "frame": self.frame, "kernel_ms": self.kernel_ms, "values": self.values}
-        elif (old is None or len(old["items"]) != len(scene["items"])
-              or (old["width"], old["height"]) != (scene["width"], scene["height"])):
+        elif old is None or (old["width"], old["height"]) != (scene["width"], scene["height"]):
             self._send_full()
         else:
-            index = [k for k, (a, b) in enumerate(zip(old["items"], scene["items"])) if a is not b and a != b]
-            items, buffers = pack([scene["items"][k] for k in index])
-            self.patched = len(index)
-            self.send({"kind": "patch", "frame": self.frame, "base": self.frame - 1, "n": len(scene["items"]),
-                       "index": index, "items": items, "kernel_ms": self.kernel_ms, "values": self.values,
+            src = patch_sources(old["items"], scene["items"])
+            items, buffers = pack([item for item, k in zip(scene["items"], src) if k < 0])
+            self.patched = len(items)
+            self.send({"kind": "patch", "frame": self.frame, "base": self.frame - 1, "base_n": len(old["items"]),
+                       "src": src, "items": items, "kernel_ms": self.kernel_ms, "values": self.values,
                        "axes": scene["axes"]}, buffers)
         return scene
 
@@ -267,6 +268,37 @@ class FigureView(anywidget.AnyWidget):
             self.zoomed[j] = (xlim, ylim)
         self.show(values=self.values)
         return None
+
+
+def patch_sources(old, new):
+    """Where each of the ``new`` items can come from in the ``old`` scene: its index there, or -1
+    for an item to send.
+
+    An item is taken from the old scene when it is the same object (an artist or axis the scene
+    took from its cache) or an equal item at the same place, counted from the start or from the
+    end (the items after a tick more or less keep their place from the end).
+
+    Examples
+    --------
+    >>> a, b, c = {"k": "a"}, {"k": "b"}, {"k": "c"}
+    >>> patch_sources([a, b], [a, {"k": "b"}])   # the same object, an equal item
+    [0, 1]
+    >>> patch_sources([a, b, c], [a, {"k": "tick"}, b, {"k": "c"}])   # one more in the middle
+    [0, -1, 1, 2]
+    >>> patch_sources([a, b, c], [{"k": "x"}, c])
+    [-1, 2]
+    """
+    where = {id(item): k for k, item in enumerate(old)}
+    shift = len(old) - len(new)
+    src = []
+    for j, item in enumerate(new):
+        k = where.get(id(item))
+        if k is None and j < len(old) and old[j] == item:
+            k = j
+        elif k is None and 0 <= j + shift < len(old) and old[j + shift] == item:
+            k = j + shift
+        src.append(-1 if k is None else k)
+    return src
 
 
 def _ordered(current, a, b):

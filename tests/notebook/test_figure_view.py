@@ -131,6 +131,42 @@ def test_a_change_sends_a_new_scene(lifting):
     assert 0 < lifting.view.kernel_ms < 5000
 
 
+def applied(base_items, msg, buffers):
+    """The scene a view makes of a patch, by the rule of ``figure_view.js`` (its ``onMessage``)."""
+    assert len(base_items) == msg["base_n"]
+    sent = [{k: (bytes(buffers[v["$buffer"]]) if isinstance(v, dict) and "$buffer" in v else v)
+             for k, v in item.items()} for item in msg["items"]]
+    it = iter(sent)
+    return [base_items[k] if k >= 0 else next(it) for k in msg["src"]]
+
+
+def test_a_patch_rebuilds_the_scene_also_when_its_item_count_changes(monkeypatch):
+    """Each change after the first goes as a patch, also when the axes get a tick more or fewer (the
+    count of items changes); the view's rule rebuilds the kernel's scene from it exactly, and the
+    patch carries fewer bytes than the whole scene."""
+    from crane.notebook.figure_view import FigureView, pack
+
+    fig, ax = live_figure(1, 1, figsize=(5, 3))
+    (line,) = ax.plot(np.linspace(0, 1, 400), np.linspace(0, 1, 400) ** 2)
+    ax.set_title("q1(t)")
+    view = FigureView(fig)
+    messages = []
+    monkeypatch.setattr(view, "send", lambda msg, buffers=None: messages.append((msg, buffers or [])))
+    shown = [view.scene["items"]]
+    counts = set()
+    for top in (1.0, 1.3, 2.2, 5.0, 0.7, 1.0):  # the x axis gets other ticks: a count of items each
+        line.set_data(np.linspace(0, top, 400), np.linspace(0, 1, 400) ** 3)
+        ax.set_xlim(0, top)
+        scene = view.show()
+        msg, buffers = messages[-1]
+        assert msg["kind"] == "patch" and msg["base"] == msg["frame"] - 1
+        shown.append(applied(shown[-1], msg, buffers))
+        assert shown[-1] == scene["items"], f"xlim up to {top}"
+        assert sum(map(len, buffers)) < sum(map(len, pack(scene["items"])[1]))
+        counts.add(len(scene["items"]))
+    assert len(counts) > 1  # the item count did change
+
+
 def test_a_changed_legend_and_a_new_title_reach_the_scene():
     """Text and legend entries are read from the figure at each scene, not kept from the first."""
     fig, ax = live_figure(1, 1, figsize=(4, 3))
