@@ -18,10 +18,16 @@ Every repaint of the figure canvas is recorded in the page with a checksum of
 its pixels (``tests/browser_support.py``, ``FRAMES_SCRIPT``), so a repaint that
 repeats the last picture is counted apart (``identical_after``).
 
+``--floor 0 10 20 40`` measures the way itself instead of the workbook's explorers: a notebook
+of probe explorers (one slider, a figure of one curve), each of whose updates keeps the kernel
+busy for the given time [ms] and then moves the curve. Its medians are what an explorer whose
+update takes that long can reach on this machine and in this app, whatever it computes.
+
 Run::
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/browser_latency.py --notebooks 06 07
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/browser_latency.py --app voila --notebooks 06
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/browser_latency.py --hand --floor 0 10 20 40
 
 The servers run on a copy of notebooks/ and data/ in a temporary folder. The
 numbers depend on the machine's load: run nothing else meanwhile. Writes
@@ -42,6 +48,52 @@ from crane.params.files import write_new  # noqa: E402
 
 FRACTIONS = (0.62, 0.30, 0.85, 0.15, 0.50, 0.72, 0.40, 0.93, 0.22, 0.58)
 LECTURE_TEMPLATE = ROOT / "share" / "jupyter" / "voila" / "templates" / "lecture"
+
+
+#: The probe explorer of ``--floor``: a LiveFigure like the workbook's (the same view, messages
+#: and merging of values), whose update is a busy wait of ``ms`` and a curve moved.
+FLOOR_SETUP = """\
+import time
+
+import ipywidgets as W
+import numpy as np
+from IPython.display import display
+from matplotlib.figure import Figure
+
+from crane.notebook.widgets import LiveFigure
+
+
+class Probe(LiveFigure):
+    def __init__(self, ms):
+        self.ms = ms
+        shift = W.FloatSlider(min=0, max=1, step=0.001, value=0.5, description=f"probe, update {ms} ms",
+                              continuous_update=True, style={"description_width": "14em"},
+                              layout=W.Layout(width="32em"))
+        fig = Figure(figsize=(6, 3))
+        ax = fig.subplots()
+        self.x = np.linspace(0, 1, 200)
+        self.line, = ax.plot(self.x, np.sin(2 * np.pi * self.x))
+        ax.set_ylim(-1.1, 1.1)
+        super().__init__({"shift": shift}, fig)
+
+    def update(self):
+        end = time.perf_counter() + self.ms / 1e3
+        while time.perf_counter() < end:  # the kernel busy, as with a solve
+            pass
+        shift = self.sliders["shift"].value
+        self.line.set_ydata(np.sin(2 * np.pi * (self.x + shift)))
+        self.show_readout([("shift", f"{shift:.3f}")])
+"""
+FLOOR_NOTEBOOK = "99_floor_probe.ipynb"
+
+
+def floor_notebook(compute_ms):
+    """The ``--floor`` notebook (nbformat 4 as a dict): one probe explorer per update time [ms]."""
+    cells = [FLOOR_SETUP] + [f"display(Probe({int(ms)}).widget)" for ms in compute_ms]
+    return {"cells": [{"cell_type": "code", "execution_count": None, "id": f"probe-{k}", "metadata": {},
+                       "outputs": [], "source": source} for k, source in enumerate(cells)],
+            "metadata": {"kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"}},
+            "nbformat": 4, "nbformat_minor": 5}
 
 
 def percentile(values, q):
@@ -132,9 +184,12 @@ def table(results):
     return "\n".join(lines)
 
 
-def run(app="lab", notebooks=("06", "07"), drags=6, only=None, out=ROOT / "test-output" / "browser", hand=False):
-    """Drag every slider of the notebooks ``notebooks`` (number prefixes) in ``app``; returns
-    ``{"app", "results": {notebook: [row, ...]}, "table"}`` and writes ``drag_latency_<app>.json``."""
+def run(app="lab", notebooks=("06", "07"), drags=6, only=None, out=ROOT / "test-output" / "browser", hand=False,
+        floor=None):
+    """Drag every slider of the notebooks ``notebooks`` (number prefixes) in ``app``, or of the
+    probe explorers of ``floor`` (their update times [ms]) instead; returns
+    ``{"app", "results": {notebook: [row, ...]}, "table"}`` and writes ``drag_latency_<app>.json``
+    (``floor_latency_<app>.json`` for the probes)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     names = [p.name for p in sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")) if p.name[:2] in notebooks]
@@ -142,6 +197,9 @@ def run(app="lab", notebooks=("06", "07"), drags=6, only=None, out=ROOT / "test-
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         workbook = B.copy_workbook(tmp / "wb")
+        if floor:
+            (workbook / FLOOR_NOTEBOOK).write_text(json.dumps(floor_notebook(floor), indent=1))
+            names = [FLOOR_NOTEBOOK]
         with B.launch_chromium(tmp / "profile", viewport=B.LAB_SCREEN) as context:
             B.record_frames(context)
             if app == "lab":
@@ -165,7 +223,7 @@ def run(app="lab", notebooks=("06", "07"), drags=6, only=None, out=ROOT / "test-
                         results[name] = run_page(page, drags, only, hand)
                         page.close()
     text = json.dumps(results, indent=2)
-    write_new(out / f"drag_latency_{app}.json", lambda handle: handle.write(text), overwrite=True)  # whole or not at all
+    write_new(out / f"{'floor' if floor else 'drag'}_latency_{app}.json", lambda handle: handle.write(text), overwrite=True)  # whole or not at all
     return {"app": app, "results": results, "table": table(results)}
 
 
@@ -178,8 +236,10 @@ def main(argv=None):
     parser.add_argument("--out", default=str(ROOT / "test-output" / "browser"))
     parser.add_argument("--hand", action="store_true",
                         help="quick drags as a hand makes them: one move per display frame over 0.25 s")
+    parser.add_argument("--floor", nargs="*", type=int, metavar="MS",
+                        help="drag probe explorers whose update takes MS ms each, instead of the notebooks")
     args = parser.parse_args(argv)
-    print(run(args.app, args.notebooks, args.drags, args.only, args.out, args.hand)["table"])
+    print(run(args.app, args.notebooks, args.drags, args.only, args.out, args.hand, args.floor)["table"])
     return 0
 
 
