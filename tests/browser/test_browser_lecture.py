@@ -1,4 +1,4 @@
-"""The lecture page on a projector: notebooks 06 and 08 served as ``scripts/lecture.sh`` serves
+"""The lecture page on a projector: notebooks 06, 07 and 08 served as ``scripts/lecture.sh`` serves
 them (Voila, the ``lecture`` template), in Chromium at 1280 x 720 and at 1920 x 1080.
 
 What it measures, on each page and screen:
@@ -16,8 +16,10 @@ What it measures, on each page and screen:
 - **a page to move through**: PageDown (a presenter's clicker) and the buttons at the bottom
   right move to the next heading or explorer, at the top of the screen, or one screen on,
   whichever is nearer: no step moves more than a screen, every heading and explorer comes to the
-  top; PageUp moves back. The steps and each section's height (heading to heading) against the
-  screen go to ``lecture_sections_<nb>.txt``, reported, not asserted.
+  top; PageUp moves back. An explorer brought to the top and left alone for a moment has none
+  of its figure or tools under those buttons (they fade away at rest). The steps and each
+  section's height (heading to heading) against the screen go to ``lecture_sections_<nb>.txt``,
+  reported, not asserted.
 
 Screenshots (the first explorer in view) go to ``test-output/browser/lecture_<nb>_<screen>.png``.
 """
@@ -31,7 +33,7 @@ import browser_support as B
 pytestmark = pytest.mark.browser
 
 LECTURE_TEMPLATE = B.ROOT / "share" / "jupyter" / "voila" / "templates" / "lecture"
-NOTEBOOKS = ["06_lifting_start.ipynb", "08_dynamic_factor.ipynb"]
+NOTEBOOKS = ["06_lifting_start.ipynb", "07_braking_lowering.ipynb", "08_dynamic_factor.ipynb"]
 SCREENS = {"1280x720": {"width": 1280, "height": 720}, "1920x1080": {"width": 1920, "height": 1080}}
 #: How long the lecture page may take to show its first figure [s] (Voila runs the notebook first).
 LOAD_WAIT_S = 900
@@ -138,6 +140,7 @@ def test_lecture_page_on_a_projector(name, workbook, browser, tmp_path, out_dir)
                     problems.append(f"{screen}: no cell tagged lecture-note on the page")
                 problems += [f"{screen}: {p}" for p in _sections(page, out_dir / f"lecture_sections_{name[:2]}.txt",
                                                                  screen)]
+                problems += [f"{screen}: {p}" for p in _under_bar(page.evaluate(UNDER_BAR, REST_MS), screen)]
                 page.evaluate("() => { const s = document.querySelector('.widget-slider, .crane-figure');"
                               " if (s) s.scrollIntoView({block: 'start'}); }")
                 time.sleep(0.5)
@@ -147,6 +150,44 @@ def test_lecture_page_on_a_projector(name, workbook, browser, tmp_path, out_dir)
                 page.close()
                 context.close()
     assert not problems, f"{name} on the lecture page:\n  " + "\n  ".join(problems)
+
+
+#: Each explorer brought to the top of the screen and left there for a moment: whether its figure
+#: or the figure's tools are under the section buttons fixed at the bottom of the screen, while
+#: these are visible (they fade away at rest; CSS pixels, the window's).
+UNDER_BAR = r"""
+async (restMs) => {
+  const bar = document.querySelector('.crane-sections');
+  if (!bar) return {error: 'no section buttons'};
+  const out = [];
+  for (const f of document.querySelectorAll('.crane-figure')) {
+    const area = f.closest('.jp-OutputArea-output') || f;
+    area.scrollIntoView({block: 'start'});
+    await new Promise(r => setTimeout(r, restMs));
+    // the tools' buttons, not their row: it spans the width, the buttons sit at its left
+    const buttons = [...f.parentElement.querySelectorAll('.crane-figure-tools button')].map(e => e.getBoundingClientRect());
+    const c = f.querySelector('canvas').getBoundingClientRect();
+    const b = bar.getBoundingClientRect(), top = area.getBoundingClientRect().top;
+    const hit = r => r.bottom > b.top && r.top < b.bottom && r.right > b.left && r.left < b.right;
+    const opacity = Number(getComputedStyle(bar).opacity);
+    out.push({top, barTop: b.top, opacity, covered: opacity > 0.05 && (hit(c) || buttons.some(hit))});
+  }
+  return {explorers: out};
+}
+"""
+#: How long the page is left alone before :data:`UNDER_BAR` looks [ms]: the buttons' rest (2 s)
+#: and their fading (0.4 s), with a margin.
+REST_MS = 2800
+
+
+def _under_bar(found, screen):
+    """Problems of :data:`UNDER_BAR`'s measurement: a figure or its tools under the visible section
+    buttons, with the explorer at the top of the screen and the page at rest."""
+    if "error" in found:
+        return [found["error"]]
+    return [f"explorer {k} at the top of a {screen} screen, at rest: its figure or tools run under the "
+            f"section buttons (from {e['barTop']:.0f} px; opacity {e['opacity']:.2f})"
+            for k, e in enumerate(found["explorers"]) if e["covered"] and abs(e["top"]) <= 30]
 
 
 STOPS = r"""
@@ -214,6 +255,14 @@ def _sections(page, report, screen):
             out.write(f"{screen}  {b - a:6.0f} px {'fits' if b - a <= first['height'] else 'taller than the screen':>24}"
                       f"  {h['text']}\n")
     return problems
+
+
+def test_the_check_of_the_section_buttons_fails_on_a_figure_under_them():
+    at_top = {"top": 0.0, "barTop": 687.0, "opacity": 0.85, "covered": True}
+    assert "run under the section buttons" in " ".join(_under_bar({"explorers": [at_top]}, "1280x720"))
+    faded = {**at_top, "opacity": 0.0, "covered": False}
+    elsewhere = {**at_top, "top": 400.0}  # not at the top: the student scrolled on
+    assert _under_bar({"explorers": [faded, elsewhere]}, "1280x720") == []
 
 
 def test_the_projector_checks_fail_on_what_they_must_catch():
